@@ -4,6 +4,7 @@
 #include "libdem/geometry/polygon.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -71,6 +72,8 @@ InterfaceBondModel::InterfaceBondModel(const ParticleMesh& mesh, const BondConfi
     xi2_mean_ += xi_[k] * xi_[k];
   }
   xi2_mean_ /= static_cast<double>(n_ip_);
+  xi_half_.resize(n_ip_);
+  for (std::size_t k = 0; k < n_ip_; ++k) xi_half_[k] = 0.5 * xi_[k]; // exact (a power of two)
 
   const std::vector<Vec2> centroid = particle_centroids(mesh);
 
@@ -79,6 +82,7 @@ InterfaceBondModel::InterfaceBondModel(const ParticleMesh& mesh, const BondConfi
   hot_.resize(nb);
   class_.assign(nb, static_cast<std::uint8_t>(InterfaceClass::matrix));
   brittle_.assign(nb, 0);
+  inv_du_.assign(nb, InverseDu{});
 
   // Parameters per class (Eq. 21) or, without classes, bonds.interface.* for
   // every bond (then all bonds are (m) and the result is that of the
@@ -144,7 +148,9 @@ InterfaceBondModel::InterfaceBondModel(const ParticleMesh& mesh, const BondConfi
     g.K_t = P.k_t * to_traction;
     g.sigma_n_max = P.sigma_n_max * (1.0 + c.scatter * (2.0 * u_n - 1.0));
     g.sigma_t_max = P.sigma_t_max * (1.0 + c.scatter * (2.0 * u_t - 1.0));
-    if (snaps_back(law(b))) {
+    const InterfaceLaw L = law(b);
+    inv_du_[b] = InverseDu{L.inv_du_n_plastic, L.inv_du_t_plastic};
+    if (snaps_back(L)) {
       ++snap_back_count_;
       ++snap_per_class[class_[b]];
       brittle_[b] = 1;
@@ -169,9 +175,12 @@ InterfaceBondModel::InterfaceBondModel(const ParticleMesh& mesh, const BondConfi
   dissipated_.assign(nb, 0.0);
   block_elastic_.assign((nb + kBlock - 1) / kBlock, 0.0);
   block_dissipated_.assign(block_elastic_.size(), 0.0);
-  const std::size_t np = nb * n_ip_;
-  for (auto* v : {&sigma_n_, &sigma_t_, &kappa_, &kappa_n_, &kappa_t_, &up_n_, &up_t_, &un_last_, &ut_last_})
-    v->assign(np, 0.0);
+  shares_.assign(nb, KappaShares{});
+  // 3 n_ip doubles per bond and up to 7 more so that the block of bond 0
+  // (and, for even n_ip, every fourth bond's) starts on a cache line.
+  history_.assign(3 * n_ip_ * nb + 8, 0.0);
+  const auto misalign = reinterpret_cast<std::uintptr_t>(history_.data()) % 64;
+  history_offset_ = misalign == 0 ? 0 : (64 - misalign) / sizeof(double);
   frame_.assign(particle_count_, ParticleFrame{});
 }
 
@@ -439,60 +448,65 @@ InterfaceLaw InterfaceBondModel::law(std::size_t b) const {
 }
 
 void InterfaceBondModel::fill_point_history(std::size_t b) {
+  // σ = K u at every point (never yielded), u from the last ū and Δ.
   const BondHot& L = hot_[b];
+  const VirginState& v = virgin_[b];
+  double* sn = history(b);
+  double* st = sn + n_ip_;
+  double* ka = st + n_ip_;
   for (std::size_t k = 0; k < n_ip_; ++k) {
-    const VirginState& v = virgin_[b];
-    const double un = v.un + 0.5 * xi_[k] * v.dn, ut = v.ut + 0.5 * xi_[k] * v.dt;
-    const std::size_t i = b * n_ip_ + k;
-    sigma_n_[i] = L.K_n * un;
-    sigma_t_[i] = L.K_t * ut;
-    un_last_[i] = un;
-    ut_last_[i] = ut;
-    kappa_[i] = kappa_n_[i] = kappa_t_[i] = up_n_[i] = up_t_[i] = 0.0;
+    sn[k] = L.K_n * (v.un + xi_half_[k] * v.dn);
+    st[k] = L.K_t * (v.ut + xi_half_[k] * v.dt);
+    ka[k] = 0.0;
   }
-}
-
-BondForce InterfaceBondModel::plastic_update(std::size_t b, const EdgeKinematics& e, bool& detached,
-                                             double& dissipated_now) {
-  const InterfaceLaw L = law(b); // two divisions, negligible next to n_ip returns
-  const double h = hot_[b].h;
-  const double w = h / static_cast<double>(n_ip_); // tributary length, Eq. (19)
-  double f_t = 0.0, f_p = 0.0, couple = 0.0;
-  bool all_softened = true;
-  double dissipated = 0.0;
-  for (std::size_t k = 0; k < n_ip_; ++k) {
-    const std::size_t i = b * n_ip_ + k;
-    const double un = e.un + 0.5 * xi_[k] * e.dn, ut = e.ut + 0.5 * xi_[k] * e.dt;
-    PointState pt{sigma_n_[i], sigma_t_[i], kappa_[i], kappa_n_[i], kappa_t_[i], up_n_[i], up_t_[i]};
-    dissipated += w * advance_point(L, pt, un - un_last_[i], ut - ut_last_[i]);
-    sigma_n_[i] = pt.sigma_n;
-    sigma_t_[i] = pt.sigma_t;
-    kappa_[i] = pt.kappa;
-    kappa_n_[i] = pt.kappa_n;
-    kappa_t_[i] = pt.kappa_t;
-    up_n_[i] = pt.up_n;
-    up_t_[i] = pt.up_t;
-    un_last_[i] = un;
-    ut_last_[i] = ut;
-    all_softened = all_softened && pt.kappa >= 1.0;
-    // F_k on the master = w (σ_n n + σ_t t) with n = −p; lever ξ_k (h/2) t.
-    const double fkp = -w * pt.sigma_n;
-    f_t += w * pt.sigma_t;
-    f_p += fkp;
-    couple += 0.5 * h * xi_[k] * fkp;
-  }
-  dissipated_[b] += dissipated;
-  dissipated_now = dissipated;
-  detached = all_softened;
-  return resultant(e, f_t, f_p, couple);
+  shares_[b] = KappaShares{};
 }
 
 namespace {
-// Elastic energy of one yielded bond's point (J/m).
-double point_energy(double K_n, double K_t, double sn, double st, double w) {
-  return 0.5 * w * (sn * sn / K_n + st * st / K_t);
+// Unaligned loads and stores of two doubles (movupd).
+inline Lanes load2(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store2(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+
+// Bit j set if lane j violates f1 > 0 or f2 > 0, i.e. fails f1 ≤ 0 ∧ f2 ≤ 0
+// (NaN counts as violating, as in return_map).
+inline std::uint32_t violating_lanes(Lanes f1, Lanes f2) {
+  const Lanes zero{0.0, 0.0};
+  const auto elastic = (f1 <= zero) & (f2 <= zero);
+#if defined(__SSE2__)
+  return static_cast<std::uint32_t>(~__builtin_ia32_movmskpd(reinterpret_cast<Lanes>(elastic)) & 3);
+#else
+  return (elastic[0] ? 0u : 1u) | (elastic[1] ? 0u : 2u);
+#endif
 }
 
+// Σ σ_n² and Σ σ_t² over a yielded bond's points, in the order the update
+// sums them (points 2j in lane 0, 2j + 1 in lane 1, an odd last point
+// alone), so that the energy after a restart is the same bits as in the run.
+void square_sums(const double* sn, const double* st, std::size_t n, double& sn2, double& st2) {
+  double a0 = 0.0, a1 = 0.0, b0 = 0.0, b1 = 0.0, ar = 0.0, br = 0.0;
+  std::size_t k = 0;
+  for (; k + 1 < n; k += 2) {
+    a0 += sn[k] * sn[k];
+    a1 += sn[k + 1] * sn[k + 1];
+    b0 += st[k] * st[k];
+    b1 += st[k + 1] * st[k + 1];
+  }
+  if (k < n) {
+    ar = sn[k] * sn[k];
+    br = st[k] * st[k];
+  }
+  sn2 = a0 + a1 + ar;
+  st2 = b0 + b1 + br;
+}
+
+// Elastic energy of a yielded bond (J/m): Σ_k ½ w (σ_n²/K_n + σ_t²/K_t).
+double yielded_energy(double w, double K_n, double K_t, double sn2, double st2) {
+  return 0.5 * w * (sn2 / K_n + st2 / K_t);
+}
 } // namespace
 
 double InterfaceBondModel::bond_elastic_energy(std::size_t b) const {
@@ -500,10 +514,9 @@ double InterfaceBondModel::bond_elastic_energy(std::size_t b) const {
   if (state_[b] == kVirgin)
     return virgin_energy(g.h, g.K_n, g.K_t, virgin_[b].un, virgin_[b].dn, virgin_[b].ut, virgin_[b].dt, xi2_mean_);
   if (state_[b] == kBroken) return 0.0;
-  const double w = g.h / static_cast<double>(n_ip_);
-  double e = 0.0;
-  for (std::size_t k = 0; k < n_ip_; ++k) e += point_energy(g.K_n, g.K_t, sigma_n_[b * n_ip_ + k], sigma_t_[b * n_ip_ + k], w);
-  return e;
+  double sn2 = 0.0, st2 = 0.0;
+  square_sums(history(b), history(b) + n_ip_, n_ip_, sn2, st2);
+  return yielded_energy(g.h / static_cast<double>(n_ip_), g.K_n, g.K_t, sn2, st2);
 }
 
 void InterfaceBondModel::recompute_elastic_total() {
@@ -528,32 +541,151 @@ DEM_HOT_INLINE void InterfaceBondModel::step_bond(std::size_t b, BondForce& out,
   elastic += update_yielding(b, out, dissipated, detached);
 }
 
+InterfaceLaw InterfaceBondModel::hot_law(std::size_t b) const {
+  const BondHot& g = hot_[b];
+  InterfaceLaw L;
+  L.K_n = g.K_n;
+  L.K_t = g.K_t;
+  L.sigma_n_max = g.sigma_n_max;
+  L.sigma_t_max = g.sigma_t_max;
+  L.tan_gamma = tan_gamma_;
+  L.tan_phi = tan_phi_;
+  L.tan_psi = tan_psi_;
+  L.inv_du_n_plastic = inv_du_[b].n; // the values law(b).finish() gives
+  L.inv_du_t_plastic = inv_du_[b].t;
+  L.brittle = brittle_[b] != 0;
+  return L;
+}
+
+[[gnu::noinline]] double InterfaceBondModel::yield_point(std::size_t b, std::size_t k, double sn0, double st0,
+                                                         bool& softened) {
+  const InterfaceLaw L = hot_law(b);
+  double* sn = history(b);
+  double* st = sn + n_ip_;
+  double* ka = st + n_ip_;
+  const PointReturn r = return_map(L, sn0, st0, ka[k], sn[k], st[k]);
+  softened = softened || (r.kappa >= 1.0 && ka[k] < 1.0);
+  sn[k] = r.sigma_n;
+  st[k] = r.sigma_t;
+  ka[k] = r.kappa;
+  shares_[b].n += r.dk_n;
+  shares_[b].t += r.dk_t;
+  return r.dissipated;
+}
+
 [[gnu::noinline]] double InterfaceBondModel::update_yielding(std::size_t b, BondForce& out, double& dissipated, std::size_t& detached) {
   const EdgeKinematics e = kinematics(b); // the same bits as the hot path's
   if (state_[b] == kVirgin) {
     fill_point_history(b); // from the previous end-point displacements
     state_[b] = kYielded;
   }
-  bool now_detached = false;
-  double dissipated_now = 0.0;
-  out = plastic_update(b, e, now_detached, dissipated_now);
-  double elastic = 0.0;
-  if (now_detached) {
-    // Detachment (Eq. 20). What elastic energy the fully softened points
-    // still hold (compressive or frictional stress on the residual surface)
-    // is released: it is booked as dissipated so that the energy balance
-    // closes, and from now on the pair meets by contact only.
-    const double released = bond_elastic_energy(b);
-    dissipated_[b] += released;
-    dissipated_now += released;
-    for (std::size_t k = 0; k < n_ip_; ++k) sigma_n_[b * n_ip_ + k] = sigma_t_[b * n_ip_ + k] = 0.0;
+  // Point k's increment is δū + ½ξ_k δΔ (u is linear along the edge), so
+  // the trial stress (Eq. 7) is σ_k + K (δū + ½ξ_k δΔ).
+  VirginState& last = virgin_[b];
+  const double dun = e.un - last.un, dut = e.ut - last.ut, ddn = e.dn - last.dn, ddt = e.dt - last.dt;
+  last = VirginState{e.un, e.ut, e.dn, e.dt};
+  const BondHot& g = hot_[b];
+  const std::size_t n = n_ip_;
+  double* sn = history(b);
+  double* st = sn + n;
+  double* ka = st + n;
+  const Lanes Kn{g.K_n, g.K_n}, Kt{g.K_t, g.K_t}, smn{g.sigma_n_max, g.sigma_n_max},
+      smt{g.sigma_t_max, g.sigma_t_max}, zero{0.0, 0.0};
+  const Lanes vdun{dun, dun}, vdut{dut, dut}, vddn{ddn, ddn}, vddt{ddt, ddt};
+  Lanes s_sn = zero, s_st = zero, s_xsn = zero, s_sn2 = zero, s_st2 = zero;
+  double r_sn = 0.0, r_st = 0.0, r_xsn = 0.0, r_sn2 = 0.0, r_st2 = 0.0; // odd n_ip: the last point
+  double plastic_work = 0.0; // Σ over points, J/m² (times w below)
+  // A bond detaches in the step in which its last point reaches κ = 1
+  // (before, one point had κ < 1): only then are the κ scanned.
+  bool softened = false;
+  // Locals, not members: the history stores could alias the members, which
+  // would then be reloaded in every iteration.
+  const double tan_gamma = tan_gamma_, tan_phi = tan_phi_;
+  const double* xi_half = xi_half_.data();
+  // Chunks of kChunk points, three passes each, so that the elastic check
+  // keeps its registers (no call inside it): (1) trial state and check
+  // (Eq. 12) two points per register, the trial stress stored, the start
+  // stress kept aside; (2) the return mapping of the points that violate f1
+  // or f2; (3) the sums for the resultant and the energy.
+  constexpr std::size_t kChunk = 32;
+  double sn_start[kChunk], st_start[kChunk];
+  for (std::size_t c0 = 0; c0 < n; c0 += kChunk) {
+    const std::size_t c1 = std::min(n, c0 + kChunk);
+    std::uint32_t violating = 0; // bit k − c0
+    std::size_t k = c0;
+    for (; k + 1 < c1; k += 2) {
+      const Lanes x = load2(xi_half + k);
+      const Lanes sn0 = load2(sn + k), st0 = load2(st + k), kappa = load2(ka + k);
+      const Lanes snt = sn0 + Kn * (vdun + x * vddn);
+      const Lanes stt = st0 + Kt * (vdut + x * vddt);
+      const Lanes tau = lane_abs(stt), soft = 1.0 - kappa;
+      const Lanes f1 = snt + tau * tan_gamma - soft * smn; // yield_tension
+      const Lanes f2 = snt * tan_phi + tau - soft * smt;   // yield_shear
+      store2(sn + k, snt);
+      store2(st + k, stt);
+      store2(sn_start + (k - c0), sn0);
+      store2(st_start + (k - c0), st0);
+      violating |= violating_lanes(f1, f2) << (k - c0);
+    }
+    if (k < c1) { // the odd last point, the same operations in one lane
+      const double x = xi_half[k];
+      const double sn0 = sn[k], st0 = st[k];
+      const double snt = sn0 + g.K_n * (dun + x * ddn);
+      const double stt = st0 + g.K_t * (dut + x * ddt);
+      const double tau = std::abs(stt), soft = 1.0 - ka[k];
+      const double f1 = snt + tau * tan_gamma - soft * g.sigma_n_max;
+      const double f2 = snt * tan_phi + tau - soft * g.sigma_t_max;
+      sn[k] = snt;
+      st[k] = stt;
+      sn_start[k - c0] = sn0;
+      st_start[k - c0] = st0;
+      if (!(f1 <= 0.0 && f2 <= 0.0)) violating |= std::uint32_t{1} << (k - c0);
+    }
+    while (violating != 0) {
+      const auto j = static_cast<std::size_t>(std::countr_zero(violating));
+      violating &= violating - 1;
+      plastic_work += yield_point(b, c0 + j, sn_start[j], st_start[j], softened);
+    }
+    for (k = c0; k + 1 < c1; k += 2) {
+      const Lanes x = load2(xi_half + k);
+      const Lanes snk = load2(sn + k), stk = load2(st + k);
+      s_sn += snk;
+      s_st += stk;
+      s_xsn += x * snk;
+      s_sn2 += snk * snk;
+      s_st2 += stk * stk;
+    }
+    if (k < c1) {
+      r_sn = sn[k];
+      r_st = st[k];
+      r_xsn = xi_half[k] * sn[k];
+      r_sn2 = sn[k] * sn[k];
+      r_st2 = st[k] * st[k];
+    }
+  }
+  const double sum_sn = s_sn[0] + s_sn[1] + r_sn, sum_st = s_st[0] + s_st[1] + r_st;
+  const double sum_xsn = s_xsn[0] + s_xsn[1] + r_xsn;
+  const double w = g.h / static_cast<double>(n); // tributary length, Eq. (19)
+  const double elastic = yielded_energy(w, g.K_n, g.K_t, s_sn2[0] + s_sn2[1] + r_sn2, s_st2[0] + s_st2[1] + r_st2);
+  const double dissipated_now = w * plastic_work;
+  dissipated_[b] += dissipated_now;
+  dissipated += dissipated_now;
+  if (softened && std::all_of(ka, ka + n, [](double kappa) { return kappa >= 1.0; })) {
+    // Detachment (Eq. 20): every point fully softened. What elastic energy
+    // the points still hold (compressive or frictional stress on the
+    // residual surface) is released: it is booked as dissipated so that the
+    // energy balance closes, and from now on the pair meets by contact only.
+    dissipated_[b] += elastic;
+    dissipated += elastic;
+    for (std::size_t i = 0; i < n; ++i) sn[i] = st[i] = 0.0;
     state_[b] = kBroken;
     out = BondForce{};
     ++detached;
-  } else {
-    elastic = bond_elastic_energy(b);
+    return 0.0;
   }
-  dissipated += dissipated_now;
+  // F_k on the master = w (σ_n n + σ_t t) with n = −p; lever ξ_k (h/2) t, so
+  // the couple is Σ ξ_k (h/2)(−w σ_n,k) = −h w Σ ½ξ_k σ_n,k.
+  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn);
   return elastic;
 }
 
@@ -638,22 +770,37 @@ std::size_t InterfaceBondModel::update(const PoseView& pose, std::span<BondForce
 // ---------------------------------------------------------------- observers
 
 PointState InterfaceBondModel::point(std::size_t b, std::size_t k) const {
-  const std::size_t i = b * n_ip_ + k;
+  PointState p;
+  const VirginState& v = virgin_[b];
+  const BondHot& g = hot_[b];
+  const double un = v.un + xi_half_[k] * v.dn, ut = v.ut + xi_half_[k] * v.dt;
   if (state_[b] == kVirgin) {
-    PointState p;
-    const VirginState& v = virgin_[b];
-    p.sigma_n = hot_[b].K_n * (v.un + 0.5 * xi_[k] * v.dn);
-    p.sigma_t = hot_[b].K_t * (v.ut + 0.5 * xi_[k] * v.dt);
+    p.sigma_n = g.K_n * un;
+    p.sigma_t = g.K_t * ut;
     return p;
   }
-  return {sigma_n_[i], sigma_t_[i], kappa_[i], kappa_n_[i], kappa_t_[i], up_n_[i], up_t_[i]};
+  const double* H = history(b);
+  p.sigma_n = H[k];
+  p.sigma_t = H[n_ip_ + k];
+  p.kappa = H[2 * n_ip_ + k];
+  // Eq. (7): σ = K (u − u^p). (For a detached bond u is the last one before
+  // detachment and σ = 0.)
+  p.up_n = un - p.sigma_n / g.K_n;
+  p.up_t = ut - p.sigma_t / g.K_t;
+  const double total = shares_[b].n + shares_[b].t;
+  if (total > 0.0) {
+    p.kappa_n = p.kappa * (shares_[b].n / total);
+    p.kappa_t = p.kappa * (shares_[b].t / total);
+  }
+  return p;
 }
 
 double InterfaceBondModel::mean_kappa(std::size_t b) const {
   if (state_[b] == kBroken) return 1.0;
   if (state_[b] == kVirgin) return 0.0;
   double sum = 0.0;
-  for (std::size_t k = 0; k < n_ip_; ++k) sum += kappa_[b * n_ip_ + k];
+  const double* kappa = history(b) + 2 * n_ip_;
+  for (std::size_t k = 0; k < n_ip_; ++k) sum += kappa[k];
   return sum / static_cast<double>(n_ip_); // Eq. (20)
 }
 
@@ -670,7 +817,8 @@ BondCensus InterfaceBondModel::census() const {
       ++c.intact_elastic;
     } else {
       bool softening = false;
-      for (std::size_t k = 0; k < n_ip_ && !softening; ++k) softening = kappa_[b * n_ip_ + k] > 0.0;
+      const double* kappa = history(b) + 2 * n_ip_;
+      for (std::size_t k = 0; k < n_ip_ && !softening; ++k) softening = kappa[k] > 0.0;
       ++(softening ? c.yielding : c.intact_elastic);
     }
   }
@@ -709,12 +857,8 @@ void InterfaceBondModel::export_bonds(BondExport& out) const {
     const BondHot& g = hot_[b];
     out.master[b] = g.master;
     out.slave[b] = g.slave;
-    double kn = 0.0, kt = 0.0;
-    if (state_[b] != kVirgin)
-      for (std::size_t k = 0; k < n_ip_; ++k) {
-        kn += kappa_n_[b * n_ip_ + k];
-        kt += kappa_t_[b * n_ip_ + k];
-      }
+    const double kn = state_[b] != kVirgin ? shares_[b].n : 0.0;
+    const double kt = state_[b] != kVirgin ? shares_[b].t : 0.0;
     const double total = kn + kt;
     out.state[b] = state_[b] == kBroken ? 2 : (total > 0.0 ? 1 : 0);
     out.mode[b] = total <= 0.0 ? 0 : kn >= 0.9 * total ? 1 : kt >= 0.9 * total ? 2 : 3;
@@ -743,7 +887,11 @@ std::string InterfaceBondModel::class_summary() const {
 // ---------------------------------------------------------------- checkpoint
 
 namespace {
-constexpr std::string_view kStateMagic = "dem-interface-bonds-state 1\n";
+// Format 2 (compact point history): format 1 stored seven per-point arrays
+// and the points' last displacements; it cannot be converted exactly (the
+// last ū, Δ of a yielded bond were not kept), so it is refused.
+constexpr std::string_view kStateMagic = "dem-interface-bonds-state 2\n";
+constexpr std::string_view kStatePrefix = "dem-interface-bonds-state ";
 
 // FNV-1a 64 over raw bytes: identifies the set-up (mesh, seed, parameters)
 // a checkpoint belongs to.
@@ -803,20 +951,34 @@ void InterfaceBondModel::save_state(std::string& out) const {
   put_count(out, n_ip_);
   put_count(out, setup_fingerprint());
   put(out, state_);
-  // Format 1 stores ū_n, ū_t, Δu_n, Δu_t as four arrays.
+  // ū_n, ū_t, Δu_n, Δu_t as four arrays (the last kinematics of every bond).
   std::vector<double> field(size());
   for (double VirginState::*m : {&VirginState::un, &VirginState::ut, &VirginState::dn, &VirginState::dt}) {
     for (std::size_t b = 0; b < size(); ++b) field[b] = virgin_[b].*m;
     put(out, field);
   }
-  for (const auto* v : {&dissipated_, &sigma_n_, &sigma_t_, &kappa_, &kappa_n_,
-                        &kappa_t_, &up_n_, &up_t_, &un_last_, &ut_last_, &block_dissipated_})
-    put(out, *v);
+  put(out, dissipated_);
+  // Point history: per bond σ_n[n_ip], σ_t[n_ip], κ[n_ip]; then Σκ_n, Σκ_t.
+  out.append(reinterpret_cast<const char*>(history(0)), history_doubles() * sizeof(double));
+  for (double KappaShares::*m : {&KappaShares::n, &KappaShares::t}) {
+    for (std::size_t b = 0; b < size(); ++b) field[b] = shares_[b].*m;
+    put(out, field);
+  }
+  put(out, block_dissipated_);
 }
 
 void InterfaceBondModel::load_state(std::string_view in) {
-  if (in.substr(0, kStateMagic.size()) != kStateMagic)
-    throw Error(ExitCode::bad_input_file, "interface bond state: not a dem-interface-bonds-state 1 record");
+  if (in.substr(0, kStateMagic.size()) != kStateMagic) {
+    if (in.substr(0, kStatePrefix.size()) == kStatePrefix) {
+      const std::string_view rest = in.substr(kStatePrefix.size());
+      const std::string version(rest.substr(0, std::min(rest.find('\n'), std::size_t{16})));
+      throw Error(ExitCode::bad_input_file,
+                  "interface bond state: checkpoint has format dem-interface-bonds-state " + version +
+                      ", this dem reads only format 2 (the point history layout changed); "
+                      "restart the run from the beginning with this version");
+    }
+    throw Error(ExitCode::bad_input_file, "interface bond state: not a dem-interface-bonds-state 2 record");
+  }
   Reader r{in, kStateMagic.size()};
   const std::uint64_t nb = r.count(), nip = r.count();
   if (nb != size() || nip != n_ip_)
@@ -827,7 +989,7 @@ void InterfaceBondModel::load_state(std::string_view in) {
     throw Error(ExitCode::bad_input_file,
                 "interface bond state: checkpoint belongs to another set-up (mesh, seed or bond parameters differ)");
   const std::size_t expected = kStateMagic.size() + 3 * sizeof(std::uint64_t) + state_.size() +
-                               sizeof(double) * (5 * size() + 9 * sigma_n_.size() + block_dissipated_.size());
+                               sizeof(double) * (7 * size() + history_doubles() + block_dissipated_.size());
   if (in.size() != expected)
     throw Error(ExitCode::bad_input_file, "interface bond state: checkpoint has " + std::to_string(in.size()) +
                                               " bytes, expected " + std::to_string(expected));
@@ -841,9 +1003,15 @@ void InterfaceBondModel::load_state(std::string_view in) {
     r.get(field);
     for (std::size_t b = 0; b < size(); ++b) virgin_[b].*m = field[b];
   }
-  for (auto* v : {&dissipated_, &sigma_n_, &sigma_t_, &kappa_, &kappa_n_, &kappa_t_,
-                  &up_n_, &up_t_, &un_last_, &ut_last_, &block_dissipated_})
-    r.get(*v);
+  r.get(dissipated_);
+  r.need(history_doubles() * sizeof(double));
+  std::memcpy(history(0), in.data() + r.pos, history_doubles() * sizeof(double));
+  r.pos += history_doubles() * sizeof(double);
+  for (double KappaShares::*m : {&KappaShares::n, &KappaShares::t}) {
+    r.get(field);
+    for (std::size_t b = 0; b < size(); ++b) shares_[b].*m = field[b];
+  }
+  r.get(block_dissipated_);
   if (r.pos != in.size()) throw Error(ExitCode::bad_input_file, "interface bond state: trailing bytes");
   recompute_elastic_total();
 }

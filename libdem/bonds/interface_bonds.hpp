@@ -41,6 +41,17 @@
 // lanes of an SSE2 register, with the scalar bits. docs/bonds.md has the
 // derivations and measurements.
 //
+// Yielded bonds. A bond's point history is one block of 3 n_ip doubles
+// (σ_n of all points, then σ_t, then κ: 192 B, three cache lines for
+// n_ip = 8). The increments need no per-point u_last: u(ξ) is linear, so
+// Δu_k = δū + ½ξ_k δΔ from the bond's last ū and Δ (the record the
+// closed-form path keeps anyway). The trial state and the elastic check run
+// over two points per SSE2 register; only the points that violate f1 or f2
+// take the return mapping (return_map, out of line). The shares κ_n, κ_t
+// are summed per bond (they only feed the mode of export_bonds), u^p is
+// derived for output (u^p = u − σ/K), the elastic energy is summed in the
+// same loop.
+//
 // Classes (paper §5.1, Eq. 21): on a mesh with phases each bond takes the
 // mean parameters of its class (a / m / i, interface_class.hpp), then the
 // per-bond scatter; see ClassesConfig and docs/bonds.md.
@@ -100,7 +111,13 @@ public:
   InterfaceLaw law(std::size_t b) const;
   double xi(std::size_t k) const { return xi_[k]; }
   // Point history; for a never-yielded bond derived from its end points.
+  // σ and κ are the stored state; u^p = u − σ/K is derived (Eq. 7), and the
+  // shares κ_n, κ_t are the point's κ split in the proportion of the bond's
+  // summed shares (only those are kept).
   PointState point(std::size_t b, std::size_t k) const;
+  // Shares of softening summed over the bond's points (Σ κ_n, Σ κ_t).
+  double kappa_n_sum(std::size_t b) const { return shares_[b].n; }
+  double kappa_t_sum(std::size_t b) const { return shares_[b].t; }
   // Mean softening ⟨κ⟩ of Eq. (20).
   double mean_kappa(std::size_t b) const;
   // Number of interfaces whose law snaps back (reported at set-up).
@@ -146,11 +163,19 @@ private:
   // One bond by the scalar route (closed form, return mapping or nothing).
   void step_bond(std::size_t b, BondForce& out, double& elastic, double& dissipated, std::size_t& detached);
   void fill_point_history(std::size_t b);
-  BondForce plastic_update(std::size_t b, const EdgeKinematics& e, bool& detached, double& dissipated_now);
   // Everything but the closed-form path (kept out of line so that the hot
   // loop keeps its kinematics in registers): returns the bond's elastic
   // energy, adds its dissipation to `dissipated`, counts a detachment.
   double update_yielding(std::size_t b, BondForce& out, double& dissipated, std::size_t& detached);
+  // Return mapping of point k of bond b, whose trial stress (stored in the
+  // history) violates f1 or f2; σ at the start of the step (sn0, st0).
+  // Returns the plastic work (J/m²); sets `softened` if κ reached 1.
+  double yield_point(std::size_t b, std::size_t k, double sn0, double st0, bool& softened);
+  // The law of bond b with the stored 1/Δu^p (no division).
+  InterfaceLaw hot_law(std::size_t b) const;
+  double* history(std::size_t b) { return history_.data() + history_offset_ + b * 3 * n_ip_; }
+  const double* history(std::size_t b) const { return history_.data() + history_offset_ + b * 3 * n_ip_; }
+  std::size_t history_doubles() const { return 3 * n_ip_ * size(); }
   double bond_elastic_energy(std::size_t b) const;
   void recompute_elastic_total(); // block and total sums from the per-bond state
   BondForce resultant(const EdgeKinematics& e, double f_t, double f_p, double couple) const;
@@ -181,6 +206,11 @@ private:
   // Per bond, cold: class (InterfaceClass) and whether its law snaps back
   // (accepted with allow_snap_back: the point fails at its peak).
   std::vector<std::uint8_t> class_, brittle_;
+  // Per bond: 1/Δu_n^p, 1/Δu_t^p (Eq. 15, the law's inv_du_*), for the return mapping.
+  struct InverseDu {
+    double n = 0.0, t = 0.0;
+  };
+  std::vector<InverseDu> inv_du_;
   // Per class (indexed by InterfaceClass): fracture energies (N/m). With the
   // per-bond K and σ^max of BondHot they give Δu^p = 2 G_f/σ^max (Eq. 17).
   std::array<double, kInterfaceClassCount> G_fn_{}, G_ft_{};
@@ -192,8 +222,9 @@ private:
 
   // Per bond (history).
   std::vector<std::uint8_t> state_;
-  // Last ū and u_B − u_A of a never-yielded bond, one 32-byte record per
-  // bond so that the closed-form path writes one stream (not four).
+  // Last ū and u_B − u_A of an intact bond, one 32-byte record per bond so
+  // that the closed-form path writes one stream (not four); a yielded bond
+  // takes its point increments from it.
   struct VirginState {
     double un = 0.0, ut = 0.0, dn = 0.0, dt = 0.0;
   };
@@ -204,9 +235,16 @@ private:
   std::vector<double> block_elastic_, block_dissipated_;
   double elastic_total_ = 0.0, dissipated_total_ = 0.0;
 
-  // Per integration point, index b * n_ip + k.
-  std::vector<double> sigma_n_, sigma_t_, kappa_, kappa_n_, kappa_t_, up_n_, up_t_;
-  std::vector<double> un_last_, ut_last_;
+  // Shares of κ from surface 1 and 2, summed over the bond's points.
+  struct KappaShares {
+    double n = 0.0, t = 0.0;
+  };
+  std::vector<KappaShares> shares_;
+  // Point history, one block per bond: σ_n[n_ip], σ_t[n_ip], κ[n_ip]
+  // (history(b)); the storage starts on a 64-byte boundary (history_offset_).
+  std::vector<double> history_;
+  std::size_t history_offset_ = 0;
+  std::vector<double> xi_half_; // ½ ξ_k (u_k = ū + ½ ξ_k Δ)
 
   // Per particle scratch (allocated once), filled at the start of update():
   // centre and cos, sin of the rotation, one record per particle so that a

@@ -294,6 +294,7 @@ TEST_CASE("save_state / load_state round trip is byte-exact and continues identi
   m2.save_state(s2);
   CHECK(s1 == s2);
   CHECK(m2.dissipated_energy() == m1.dissipated_energy());
+  CHECK(m2.elastic_energy() == m1.elastic_energy()); // summed in the update's order
   Poses p2 = pose;
   random_walk(m1, pose, 2, 100, o1);
   random_walk(m2, p2, 2, 100, o2);
@@ -308,6 +309,70 @@ TEST_CASE("save_state / load_state round trip is byte-exact and continues identi
   CHECK_THROWS_AS(other.load_state(s1), Error);
   InterfaceBondModel other_seed(mesh, cfg, 6); // same mesh, other strengths
   CHECK_THROWS_AS(other_seed.load_state(s1), Error);
+}
+
+TEST_CASE("a format-1 checkpoint is refused with a message naming the format", "[bonds][state]") {
+  const ParticleMesh mesh = square_grid(2, 1, a);
+  InterfaceBondModel m(mesh, paper_bonds(8), 1);
+  std::string s;
+  m.save_state(s);
+  REQUIRE(s.rfind("dem-interface-bonds-state 2\n", 0) == 0);
+  std::string v1 = s;
+  v1.replace(0, std::string("dem-interface-bonds-state 2").size(), "dem-interface-bonds-state 1");
+  try {
+    m.load_state(v1);
+    FAIL("format 1 accepted");
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("dem-interface-bonds-state 1") != std::string::npos);
+    CHECK(what.find("format 2") != std::string::npos);
+  }
+}
+
+TEST_CASE("the compact yielded path follows advance_point at every point", "[bonds][interface]") {
+  // One interface, n_ip = 5 (two SIMD pairs and a lone point), pulled open,
+  // slid and rotated back and forth into softening. A reference PointState
+  // per point goes through advance_point with the point's increments
+  // (u_k = u^p_k + σ_k/K from point(), i.e. from the bond's ū and Δ); σ and
+  // κ must agree to round-off, the dissipation too (relative 1e-6: the
+  // reference sums per point, the model per bond).
+  const ParticleMesh mesh = square_grid(2, 1, a);
+  InterfaceBondModel model(mesh, paper_bonds(5), 1);
+  const InterfaceLaw L = model.law(0);
+  const std::size_t n = model.points_per_bond();
+  Poses pose(mesh);
+  std::vector<BondForce> out(1);
+  std::vector<PointState> ref(n);
+  std::vector<double> u_n(n, 0.0), u_t(n, 0.0);
+  double ref_dissipated = 0.0;
+  double max_sigma_error = 0.0, max_kappa_error = 0.0, max_kappa = 0.0;
+  std::mt19937_64 rng(3);
+  const double x0 = pose.x[1], y0 = pose.y[1];
+  for (int step = 1; step <= 3000 && model.intact(0); ++step) {
+    const double t = step / 3000.0;
+    pose.x[1] = x0 + 120e-6 * t * (1.0 + 0.3 * std::sin(40.0 * t)) + 1e-7 * (unit_interval(rng()) - 0.5);
+    pose.y[1] = y0 + 300e-6 * t * std::sin(25.0 * t);
+    pose.theta[1] = 4e-3 * t * std::cos(30.0 * t);
+    model.update(pose.view(), out);
+    if (!model.intact(0)) break;
+    for (std::size_t k = 0; k < n; ++k) {
+      const PointState p = model.point(0, k);
+      const double un = p.up_n + p.sigma_n / L.K_n, ut = p.up_t + p.sigma_t / L.K_t;
+      ref_dissipated += a / static_cast<double>(n) * advance_point(L, ref[k], un - u_n[k], ut - u_t[k]);
+      u_n[k] = un;
+      u_t[k] = ut;
+      max_sigma_error = std::max({max_sigma_error, std::abs(p.sigma_n - ref[k].sigma_n) / L.sigma_n_max,
+                                  std::abs(p.sigma_t - ref[k].sigma_t) / L.sigma_t_max});
+      max_kappa_error = std::max(max_kappa_error, std::abs(p.kappa - ref[k].kappa));
+      max_kappa = std::max(max_kappa, p.kappa);
+    }
+  }
+  INFO("max kappa " << max_kappa << ", sigma error " << max_sigma_error << ", kappa error " << max_kappa_error);
+  CHECK(max_kappa > 0.5); // the walk went well into softening
+  CHECK(max_sigma_error < 1e-10); // round-off of u = u^p + σ/K (measured 1e-14)
+  CHECK(max_kappa_error < 1e-10);
+  CHECK(model.dissipated_energy() == Approx(ref_dissipated).epsilon(1e-6));
 }
 
 TEST_CASE("results do not depend on the thread count", "[bonds][determinism]") {
