@@ -14,6 +14,9 @@
 //                                   # (default 316: 1e3 … 1e5): µs per step per particle
 //   BENCH_PERF_SNAPSHOT=run/snapshots/step_0000100000.dsnap bench_perf CONFIG ...
 //                                   # profile from a saved state (e.g. after the peak)
+//   BENCH_PERF_CPU=1 bench_perf CONFIG 1 ...
+//                                   # stages timed in the thread's CPU time, not wall
+//                                   # time (one thread on a loaded machine)
 #include "libdem/core/config.hpp"
 #include "libdem/core/output.hpp"
 #include "libdem/bonds/bond_config.hpp"
@@ -140,6 +143,9 @@ int main(int argc, char** argv) {
     std::unique_ptr<Solver> s = make_scene_solver(cfg, schema, nullptr);
     if (const char* snap = std::getenv("BENCH_PERF_SNAPSHOT"))
       s->load_state(Snapshot::decode(read_file(snap), snap));
+    const char* cpu_env = std::getenv("BENCH_PERF_CPU");
+    const bool cpu_clock = cpu_env && std::string(cpu_env) == "1";
+    s->set_profile_cpu_time(cpu_clock);
     for (int k = 0; k < 50; ++k) s->step(); // warm-up: caches, first broad phase
     const char* names[7] = {"predict", "broad", "narrow", "bonds", "boundary", "correct", "energy"};
     double best[7];
@@ -172,6 +178,13 @@ int main(int argc, char** argv) {
     }
     row("total", 1e6 * total);
     row("steps_per_s", 1.0 / best_block);
+    row("clock_is_thread_cpu", cpu_clock ? 1.0 : 0.0);
+    const StageProfile& pr = s->profile();
+    const double nsteps = static_cast<double>(pr.steps);
+    row("pair_tests_per_step", static_cast<double>(pr.pair_tests) / nsteps);
+    row("overlap_tests_per_step", static_cast<double>(pr.overlap_tests) / nsteps);
+    row("vertex_updates_per_step", static_cast<double>(pr.rotations) / nsteps);
+    row("rebuilds", static_cast<double>(pr.rebuilds));
     row("contacts", static_cast<double>(s->contact_count()));
     row("candidates", static_cast<double>(s->candidate_count()));
     row("peak_rss_MB", peak_rss_mb());

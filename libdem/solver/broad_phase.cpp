@@ -20,34 +20,45 @@ void BroadPhase::restore(const std::vector<double>& ref, std::size_t dofs) {
                                               std::to_string(dofs));
   ref_ = ref;
   built_ = !ref_.empty();
+  grid_ok_ = false;
 }
 
-bool BroadPhase::excluded(std::uint64_t key) const {
-  return std::binary_search(excluded_.begin(), excluded_.end(), key);
+void BroadPhase::detach(std::uint64_t key, std::uint32_t i, std::uint32_t j) {
+  const auto it = std::lower_bound(excluded_.begin(), excluded_.end(), key);
+  if (it != excluded_.end() && *it == key) excluded_.erase(it);
+  for (std::uint32_t q : {i, j})
+    if (!active_[q]) active_[q] = 1, ++active_count_;
 }
 
-bool BroadPhase::needs_rebuild(const Particles& p, std::span<const double> position) const {
-  if (!built_) return true;
+void BroadPhase::add_pairs_of(const Particles& p, std::span<const std::uint32_t> particles,
+                              std::vector<std::uint64_t>& keys) {
   const std::size_t n = p.count;
-  const double half = 0.5 * skin_;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = position[i] - ref_[i], dy = position[n + i] - ref_[n + i];
-    const double moved = std::sqrt(dx * dx + dy * dy) + p.radius[i] * std::abs(position[2 * n + i] - ref_[2 * n + i]);
-    if (moved > half) return true;
-  }
-  return false;
-}
-
-void BroadPhase::rebuild(const Particles& p, std::span<const double> position, std::vector<std::uint64_t>& keys) {
-  const std::size_t n = p.count;
-  ref_.assign(position.begin(), position.end());
-  built_ = true;
-  ++rebuilds_;
-  keys.clear();
-  if (n < 2 || active_count_ == 0) return;
-  const double* x = position.data();
+  if (!built_ || n < 2) return;
+  const double* x = ref_.data();
   const double* y = x + n;
+  if (!grid_ok_) build_grid(p, x);
+  for (const std::uint32_t i : particles) {
+    const std::size_t cx = cell_of_[i] % nx_, cy = cell_of_[i] / nx_;
+    for (std::size_t gy = (cy > 0 ? cy - 1 : 0); gy <= std::min(ny_ - 1, cy + 1); ++gy)
+      for (std::size_t gx = (cx > 0 ? cx - 1 : 0); gx <= std::min(nx_ - 1, cx + 1); ++gx) {
+        const std::size_t c = gy * nx_ + gx;
+        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const std::uint32_t j = cell_items_[k];
+          if (j == i) continue;
+          const double dx = x[j] - x[i], dy = y[j] - y[i];
+          const double reach = p.radius[i] + p.radius[j] + skin_;
+          if (dx * dx + dy * dy >= reach * reach) continue;
+          const std::uint64_t key = pair_key(i, j);
+          if (!excluded_.empty() && excluded(key)) continue;
+          keys.push_back(key);
+        }
+      }
+  }
+}
 
+void BroadPhase::build_grid(const Particles& p, const double* x) {
+  const std::size_t n = p.count;
+  const double* y = x + n;
   // Cell size: no pair within r_i + r_j + skin can be more than one cell apart.
   double xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0], rmax = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -74,6 +85,51 @@ void BroadPhase::rebuild(const Particles& p, std::span<const double> position, s
   for (std::size_t c = 0; c < nx * ny; ++c) cell_start_[c + 1] += cell_start_[c];
   cursor_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) cell_items_[cursor_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  nx_ = nx, ny_ = ny, xmin_ = xmin, ymin_ = ymin, h_ = h;
+  grid_ok_ = true;
+}
+
+bool BroadPhase::excluded(std::uint64_t key) const {
+  return std::binary_search(excluded_.begin(), excluded_.end(), key);
+}
+
+bool BroadPhase::needs_rebuild(const Particles& p, std::span<const double> position) const {
+  if (!built_) return true;
+  const std::size_t n = p.count;
+  const double half = 0.5 * skin_;
+  const double* x = position.data();
+  const double* r = ref_.data();
+  const double* radius = p.radius.data();
+  // moved = |Δx| + radius·|Δθ| > skin/2, written without the square root:
+  // |Δx| > skin/2 − radius·|Δθ| =: h is h < 0 or |Δx|² > h². Blocks of 256
+  // particles without an early exit vectorise; the first block with a
+  // particle that moved too far ends the scan.
+  constexpr std::size_t block = 256;
+  for (std::size_t lo = 0; lo < n; lo += block) {
+    const std::size_t hi = std::min(n, lo + block);
+    int moved = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double dx = x[i] - r[i], dy = x[n + i] - r[n + i];
+      const double h = half - radius[i] * std::abs(x[2 * n + i] - r[2 * n + i]);
+      moved |= (h < 0.0) | (dx * dx + dy * dy > h * h);
+    }
+    if (moved) return true;
+  }
+  return false;
+}
+
+void BroadPhase::rebuild(const Particles& p, std::span<const double> position, std::vector<std::uint64_t>& keys) {
+  const std::size_t n = p.count;
+  ref_.assign(position.begin(), position.end());
+  built_ = true;
+  grid_ok_ = false;
+  ++rebuilds_;
+  keys.clear();
+  if (n < 2 || active_count_ == 0) return;
+  const double* x = position.data();
+  const double* y = x + n;
+  build_grid(p, x);
+  const std::size_t nx = nx_, ny = ny_;
 
   const bool all_active = active_count_ == n;
   for (std::size_t i = 0; i < n; ++i) {

@@ -33,6 +33,19 @@ public:
   bool any_active() const { return active_count_ > 0; }
   bool excluded(std::uint64_t key) const;
 
+  // Detachment of the bond between i and j (exclusion `key`): the pair is no
+  // longer excluded and both particles become active, without invalidating
+  // the list. The caller then adds the pairs of i and j (add_pairs_of).
+  void detach(std::uint64_t key, std::uint32_t i, std::uint32_t j);
+  // Appends to `keys` (unsorted) every candidate pair of the listed active
+  // particles: the pairs within r_i + r_k + skin at the positions of the last
+  // rebuild and not excluded. Together with the list as it was, this is the
+  // list a rebuild at those positions would give, and it stays valid until
+  // the skin is used up (a pair apart by more than the reach then cannot
+  // touch before some particle has moved skin/2). Needs a built list.
+  void add_pairs_of(const Particles& p, std::span<const std::uint32_t> particles, std::vector<std::uint64_t>& keys);
+  bool built() const { return built_; }
+
   // True if the list must be rebuilt (never built, or the skin is used up).
   bool needs_rebuild(const Particles& p, std::span<const double> position) const;
   // Rebuilds the sorted candidate list `keys`.
@@ -55,6 +68,12 @@ private:
   bool built_ = false;
   std::size_t rebuilds_ = 0;
   std::vector<double> ref_; // positions at the last rebuild (3N)
+  // The cell grid of the last rebuild, over the reference positions ref_
+  // (rebuilt from ref_ after a restore: it depends on nothing else).
+  void build_grid(const Particles& p, const double* x);
+  bool grid_ok_ = false;
+  std::size_t nx_ = 0, ny_ = 0;
+  double xmin_ = 0.0, ymin_ = 0.0, h_ = 1.0;
   std::vector<std::uint32_t> cell_of_, cell_start_, cell_items_, cursor_;
 };
 

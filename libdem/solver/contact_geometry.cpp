@@ -28,6 +28,33 @@ enum : std::uint8_t { kNeither = 0, kOnA = 1, kOnB = 2, kOnBoth = 3 };
 
 } // namespace
 
+namespace {
+
+// True if every vertex of q lies outside the line of edge e of p (CCW: the
+// inside is on the left) by more than 1e-9·|edge|.
+bool edge_separates(std::span<const Vec2> p, std::size_t e, std::span<const Vec2> q) {
+  const Vec2 p0 = p[e], t = p[e + 1 == p.size() ? 0 : e + 1] - p0;
+  const double limit = -1e-9 * dot(t, t); // cross(t, v − p0) = |t| × signed distance
+  for (const Vec2& v : q)
+    if (!(cross(t, v - p0) < limit)) return false;
+  return true;
+}
+
+bool numbered_edge_separates(std::span<const Vec2> a, std::span<const Vec2> b, std::size_t k) {
+  return k < a.size() ? edge_separates(a, k, b) : edge_separates(b, k - a.size(), a);
+}
+
+} // namespace
+
+int separating_edge(std::span<const Vec2> a, std::span<const Vec2> b, int hint) {
+  const std::size_t edges = a.size() + b.size();
+  if (hint >= 0 && static_cast<std::size_t>(hint) < edges && numbered_edge_separates(a, b, static_cast<std::size_t>(hint)))
+    return hint;
+  for (std::size_t k = 0; k < edges; ++k)
+    if (static_cast<int>(k) != hint && numbered_edge_separates(a, b, k)) return static_cast<int>(k);
+  return -1;
+}
+
 bool overlap_geometry(std::span<const Vec2> a, std::span<const Vec2> b, Vec2 ca, Vec2 cb, OverlapScratch& s,
                       OverlapGeometry& g) {
   clip_convex(a, b, s.poly, s.tmp);

@@ -38,6 +38,15 @@ struct OverlapScratch {
   std::vector<std::uint8_t> label;
 };
 
+// An edge of a or b (numbered a's first, then b's) whose line separates the
+// two convex counter-clockwise polygons by more than 1e-9 of the edge's
+// length, or -1 if there is none. The edge `hint` (a previous answer, or -1)
+// is tried first: for a pair that stays apart it is usually still the
+// separating one, so the test costs one edge against the other polygon's
+// vertices. The margin is far above the round-off of the clipping, so a pair
+// it separates is one that overlap_geometry() would also find apart.
+int separating_edge(std::span<const Vec2> a, std::span<const Vec2> b, int hint);
+
 // Computes the overlap of polygons a (particle i, centre ca) and b (particle
 // j, centre cb), both convex and counter-clockwise. Returns false if they do
 // not overlap with positive area; `g` is then untouched.

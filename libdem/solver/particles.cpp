@@ -62,31 +62,59 @@ Particles make_particles(const ParticleMesh& mesh, double density, std::vector<d
   return p;
 }
 
+void rotation_cos_sin(double t, double& c, double& s) {
+  if (!(std::abs(t) < 0.125)) {
+    c = std::cos(t);
+    s = std::sin(t);
+    return;
+  }
+  const double t2 = t * t; // Horner form of the two series
+  c = 1.0 + t2 * (-1.0 / 2 + t2 * (1.0 / 24 + t2 * (-1.0 / 720 + t2 * (1.0 / 40320 + t2 * (-1.0 / 3628800 +
+                                                                                   t2 * (1.0 / 479001600))))));
+  s = t * (1.0 + t2 * (-1.0 / 6 + t2 * (1.0 / 120 + t2 * (-1.0 / 5040 + t2 * (1.0 / 362880 +
+                                                                             t2 * (-1.0 / 39916800 + t2 * (1.0 / 6227020800.0)))))));
+}
+
+namespace {
+
+// World vertices and box of particle i.
+inline void place_particle(Particles& p, std::size_t i, const double* x, const double* y, const double* th) {
+  double c, s;
+  rotation_cos_sin(th[i], c, s);
+  const Vec2 centre{x[i], y[i]};
+  double bx0 = INFINITY, by0 = INFINITY, bx1 = -INFINITY, by1 = -INFINITY;
+  for (auto k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
+    const Vec2 w = centre + rotate(p.body[static_cast<std::size_t>(k)], c, s);
+    p.world[static_cast<std::size_t>(k)] = w;
+    bx0 = std::min(bx0, w.x);
+    by0 = std::min(by0, w.y);
+    bx1 = std::max(bx1, w.x);
+    by1 = std::max(by1, w.y);
+  }
+  p.box[4 * i] = bx0;
+  p.box[4 * i + 1] = by0;
+  p.box[4 * i + 2] = bx1;
+  p.box[4 * i + 3] = by1;
+}
+
+} // namespace
+
 void update_world_vertices(Particles& p, std::span<const double> position) {
   const std::size_t n = p.count;
   const double* x = position.data();
-  const double* y = x + n;
-  const double* th = y + n;
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static) if (n >= 8192)
-  for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    const double c = std::cos(th[i]), s = std::sin(th[i]);
-    const Vec2 centre{x[i], y[i]};
-    double bx0 = INFINITY, by0 = INFINITY, bx1 = -INFINITY, by1 = -INFINITY;
-    for (auto k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {
-      const Vec2 w = centre + rotate(p.body[static_cast<std::size_t>(k)], c, s);
-      p.world[static_cast<std::size_t>(k)] = w;
-      bx0 = std::min(bx0, w.x);
-      by0 = std::min(by0, w.y);
-      bx1 = std::max(bx1, w.x);
-      by1 = std::max(by1, w.y);
-    }
-    p.box[4 * i] = bx0;
-    p.box[4 * i + 1] = by0;
-    p.box[4 * i + 2] = bx1;
-    p.box[4 * i + 3] = by1;
-  }
+  for (std::ptrdiff_t ii = 0; ii < count; ++ii) place_particle(p, static_cast<std::size_t>(ii), x, x + n, x + 2 * n);
+}
+
+void update_world_vertices(Particles& p, std::span<const double> position, std::span<const std::uint32_t> which,
+                           std::size_t parallel_min) {
+  const std::size_t n = p.count;
+  const double* x = position.data();
+  const auto count = static_cast<std::ptrdiff_t>(which.size());
+  const std::uint32_t* list = which.data();
+#pragma omp parallel for schedule(static) if (which.size() >= parallel_min)
+  for (std::ptrdiff_t k = 0; k < count; ++k) place_particle(p, list[k], x, x + n, x + 2 * n);
 }
 
 } // namespace dem

@@ -50,5 +50,19 @@ Particles make_particles(const ParticleMesh& mesh, double density, std::vector<d
 
 // World vertices and bounding boxes from the poses in `position` (3N).
 void update_world_vertices(Particles& p, std::span<const double> position);
+// The same for the listed particles only (the narrow phase needs the
+// vertices of the particles in near candidate pairs, not of all); split over
+// the OpenMP threads when the list has at least `parallel_min` entries (each
+// particle is independent: same bits for any thread count).
+void update_world_vertices(Particles& p, std::span<const double> position, std::span<const std::uint32_t> which,
+                           std::size_t parallel_min);
+
+// cos θ and sin θ of a particle's rotation. Rotations in a DEM run are small,
+// and the library calls cost more than rotating the vertices, so for
+// |θ| < 1/8 the Taylor series is summed to θ¹² and θ¹³ (the first omitted
+// terms are below 0.125¹⁴/14! < 1e-22, far under one ulp of the result);
+// larger angles use std::cos/std::sin. Deterministic: the same θ always gives
+// the same bits.
+void rotation_cos_sin(double theta, double& c, double& s);
 
 } // namespace dem

@@ -6,18 +6,31 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <ctime>
 #include <limits>
 #include <omp.h>
 
 namespace dem {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Seconds on the profile clock: wall time (steady clock), or the calling
+// thread's CPU time (Solver::set_profile_cpu_time: single-thread benchmarks
+// on a shared machine, where the wall time of a stage includes the time the
+// thread waited for a core).
+double profile_seconds(bool cpu_time) {
+  if (cpu_time) {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 // Adds the seconds since `t0` to `acc` and restarts the clock.
-void lap(Clock::time_point& t0, double& acc) {
-  const auto t1 = Clock::now();
-  acc += std::chrono::duration<double>(t1 - t0).count();
+void lap(bool cpu_time, double& t0, double& acc) {
+  const double t1 = profile_seconds(cpu_time);
+  acc += t1 - t0;
   t0 = t1;
 }
 
@@ -35,16 +48,17 @@ double Solver::stability_limit(Scheme s) {
 
 std::string StageProfile::report() const {
   const double total = predict + broad + narrow + bonds + boundary + correct + energy;
-  char buf[1024];
+  char buf[1536];
   auto pct = [&](double v) { return total > 0 ? 100.0 * v / total : 0.0; };
   std::snprintf(buf, sizeof buf,
-                "profile: %zu steps, %.3f s (%.1f steps/s), %zu broad-phase rebuilds\n"
+                "profile: %zu steps, %.3f s (%.1f steps/s), %zu broad-phase rebuilds, %zu additions\n"
                 "  predict %8.3f s %5.1f %%\n  broad   %8.3f s %5.1f %%\n  narrow  %8.3f s %5.1f %%\n"
                 "  bonds   %8.3f s %5.1f %%\n  boundary%8.3f s %5.1f %%\n  correct %8.3f s %5.1f %%\n"
-                "  energy  %8.3f s %5.1f %%\n",
-                steps, total, total > 0 ? static_cast<double>(steps) / total : 0.0, rebuilds, predict, pct(predict),
+                "  energy  %8.3f s %5.1f %%\n"
+                "  work: %zu pair tests, %zu overlap tests, %zu vertex updates, %zu contact-law calls\n",
+                steps, total, total > 0 ? static_cast<double>(steps) / total : 0.0, rebuilds, additions, predict, pct(predict),
                 broad, pct(broad), narrow, pct(narrow), bonds, pct(bonds), boundary, pct(boundary), correct,
-                pct(correct), energy, pct(energy));
+                pct(correct), energy, pct(energy), pair_tests, overlap_tests, rotations, contact_evaluations);
   return buf;
 }
 
@@ -81,7 +95,8 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
   }
 
   for (const Group& grp : groups_)
-    if (grp.force[0] != 0.0 || grp.force[1] != 0.0 || grp.force[2] != 0.0) has_external_forces_ = true;
+    if (grp.force[0] != 0.0 || grp.force[1] != 0.0 || grp.force[2] != 0.0 || grp.friction > 0.0)
+      has_external_forces_ = true; // platen friction enters as an external force (kinematics.hpp)
   for (std::size_t k = 0; k < 3 * n_; ++k)
     if (prescribed_by_[k] != 0) prescribed_dofs_.push_back(static_cast<std::uint32_t>(k));
 
@@ -99,6 +114,7 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
       bond_slave_[b] = static_cast<std::uint32_t>(bonds_->slave(b));
     }
   }
+  needs_vertices_.assign(n_, 0);
   refresh_bond_exclusions();
 
   // Forces and accelerations at t = 0 (the integrators need them).
@@ -144,7 +160,18 @@ void Solver::set_initial_velocity(std::size_t i, Vec2 v, double omega) {
   d_[1][i] = v.x;
   d_[1][n_ + i] = v.y;
   d_[1][2 * n_ + i] = omega;
-  impose_kinematics(0.0);
+  // A prescribed dof keeps its imposed value (as impose_kinematics(0) would
+  // set it; group members are in ascending order).
+  for (const Group& grp : groups_)
+    for (int c = 0; c < 3; ++c)
+      if (grp.mode[c] != DofMode::free && std::binary_search(grp.members.begin(), grp.members.end(), static_cast<std::uint32_t>(i)))
+        d_[1][static_cast<std::size_t>(c) * n_ + i] = grp.mode[c] == DofMode::velocity ? grp.profile[c].velocity(0.0) : 0.0;
+  initial_energy_stale_ = true;
+}
+
+void Solver::refresh_initial_energy() const {
+  if (!initial_energy_stale_) return;
+  initial_energy_stale_ = false;
   energy_.kinetic0 = energy_.kinetic = kinetic_energy();
   energy_supplied0_ = energy_.kinetic0 + std::max(0.0, energy_.bond_elastic0) + initial_contact_energy_scale();
 }
@@ -157,26 +184,28 @@ DofArrays Solver::dofs() {
 }
 
 StepResult Solver::step() {
+  refresh_initial_energy();
   const double t_new = time_ + dt_;
-  auto t0 = Clock::now();
+  const bool cpu = profile_cpu_time_;
+  double t0 = profile_seconds(cpu);
   predict();
   impose_kinematics(t_new);
-  lap(t0, profile_.predict);
+  lap(cpu, t0, profile_.predict);
   broad_phase();
-  lap(t0, profile_.broad);
+  lap(cpu, t0, profile_.broad);
   narrow_phase();
-  lap(t0, profile_.narrow);
+  lap(cpu, t0, profile_.narrow);
   bond_forces();
-  lap(t0, profile_.bonds);
+  lap(cpu, t0, profile_.bonds);
   gather_forces(t_new);
-  lap(t0, profile_.boundary);
+  lap(cpu, t0, profile_.boundary);
   correct();
   impose_kinematics(t_new);
-  lap(t0, profile_.correct);
+  lap(cpu, t0, profile_.correct);
   time_ = t_new;
   ++step_;
   StepResult r = account_energy();
-  lap(t0, profile_.energy);
+  lap(cpu, t0, profile_.energy);
   ++profile_.steps;
   return r;
 }
@@ -225,59 +254,133 @@ void Solver::refresh_bond_exclusions() {
   if (settings_.contact.stiffness == 0.0) active.assign(n_, 0); // no contact law: nothing to detect
   broad_.set_exclusions(std::move(excluded));
   broad_.set_active(std::move(active));
+  bond_intact_.assign(bonds_ ? bonds_->size() : 0, 0);
+  for (std::size_t b = 0; b < bond_intact_.size(); ++b) bond_intact_[b] = bonds_->intact(b) ? 1 : 0;
+  detached_ends_.clear();
 }
 
 void Solver::broad_phase() {
   if (!broad_.any_active()) {
-    keys_.clear();
+    if (!keys_.empty()) {
+      keys_.clear();
+      index_pairs();
+    }
     return;
   }
-  if (!broad_.needs_rebuild(p_, d_[0])) return;
-  broad_.rebuild(p_, d_[0], new_keys_);
-  ++profile_.rebuilds;
-  // Carry the tangential springs of pairs that stay candidates (both lists
-  // are sorted); a pair that left the list was out of contact anyway.
+  if (broad_.needs_rebuild(p_, d_[0])) {
+    broad_.rebuild(p_, d_[0], new_keys_);
+    ++profile_.rebuilds;
+  } else if (!detached_ends_.empty()) {
+    // Bonds detached since the last step: add the pairs of their particles
+    // to the list instead of rebuilding it (BroadPhase::add_pairs_of).
+    added_keys_.clear();
+    broad_.add_pairs_of(p_, detached_ends_, added_keys_);
+    std::sort(added_keys_.begin(), added_keys_.end()); // a pair of two listed particles is found twice
+    added_keys_.erase(std::unique(added_keys_.begin(), added_keys_.end()), added_keys_.end());
+    new_keys_.clear();
+    std::set_union(keys_.begin(), keys_.end(), added_keys_.begin(), added_keys_.end(), std::back_inserter(new_keys_));
+    ++profile_.additions;
+  } else {
+    return;
+  }
+  detached_ends_.clear();
+  // Carry the tangential springs (and separating-edge hints) of pairs that
+  // stay candidates (both lists are sorted); a pair that left the list was
+  // out of contact anyway.
   new_spring_.assign(new_keys_.size(), 0.0);
+  new_separator_.assign(new_keys_.size(), -1);
   for (std::size_t a = 0, b = 0; a < keys_.size() && b < new_keys_.size();) {
     if (keys_[a] < new_keys_[b]) ++a;
     else if (new_keys_[b] < keys_[a]) ++b;
-    else new_spring_[b++] = spring_[a++];
+    else new_separator_[b] = separator_[a], new_spring_[b++] = spring_[a++];
   }
   keys_.swap(new_keys_);
   spring_.swap(new_spring_);
+  separator_.swap(new_separator_);
   pair_force_.resize(keys_.size());
   pair_elastic_.resize(keys_.size());
   pair_point_.resize(keys_.size());
   pair_line_.resize(keys_.size());
   touching_.resize(keys_.size());
+  index_pairs();
+}
+
+void Solver::index_pairs() {
+  // The particles that appear in a candidate pair, ascending.
+  for (const std::uint64_t k : keys_) needs_vertices_[key_first(k)] = needs_vertices_[key_second(k)] = 1;
+  pair_particles_.clear();
+  for (std::size_t i = 0; i < n_; ++i)
+    if (needs_vertices_[i]) {
+      pair_particles_.push_back(static_cast<std::uint32_t>(i));
+      needs_vertices_[i] = 0;
+    }
+  near_pairs_.reserve(keys_.size());
+  near_pairs_.clear();
+  rotate_list_.reserve(pair_particles_.size());
 }
 
 void Solver::narrow_phase() {
   const std::size_t m = keys_.size();
+  near_pairs_.clear();
   if (m == 0) {
     contacts_ = 0;
     return;
   }
-  update_world_vertices(p_, d_[0]);
   const double* x = d_[0].data();
   const double* v = d_[1].data();
+  const double* radius = p_.radius.data();
+  // 1. Bounding circles (centres and radii only, no vertices needed): a pair
+  // whose circles are apart cannot overlap. The 1e-9 relative margin covers
+  // the round-off of the world vertices (placed at |r| ≤ radius up to ulps).
+  for (std::size_t c = 0; c < m; ++c) {
+    const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
+    const double dx = x[j] - x[i], dy = x[n_ + j] - x[n_ + i];
+    const double reach = (radius[i] + radius[j]) * (1.0 + 1e-9);
+    if (dx * dx + dy * dy >= reach * reach) {
+      touching_[c] = 0;
+      spring_[c] = 0.0;
+      continue;
+    }
+    near_pairs_.push_back(static_cast<std::uint32_t>(c));
+    needs_vertices_[i] = needs_vertices_[j] = 1;
+  }
+  // 2. World vertices of the particles in near pairs only.
+  rotate_list_.clear();
+  for (const std::uint32_t i : pair_particles_)
+    if (needs_vertices_[i]) {
+      rotate_list_.push_back(i);
+      needs_vertices_[i] = 0;
+    }
+  update_world_vertices(p_, d_[0], rotate_list_, settings_.parallel_min_particles);
+  profile_.pair_tests += m;
+  profile_.overlap_tests += near_pairs_.size();
+  profile_.rotations += rotate_list_.size();
+  // 3. Box test, separating edge, overlap polygon and contact law, one slot
+  // per pair.
   const ContactLaw law = settings_.contact;
   const double dt = dt_;
-  const auto count = static_cast<std::ptrdiff_t>(m);
+  const auto count = static_cast<std::ptrdiff_t>(near_pairs_.size());
+  const std::uint32_t* near = near_pairs_.data();
   std::size_t touching = 0;
-#pragma omp parallel reduction(+ : touching) if (m >= settings_.parallel_min_pairs)
+#pragma omp parallel reduction(+ : touching) if (near_pairs_.size() >= settings_.parallel_min_pairs)
   {
     OverlapScratch& scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
     OverlapGeometry g;
-#pragma omp for schedule(dynamic, 256)
+#pragma omp for schedule(dynamic, 64)
     for (std::ptrdiff_t cc = 0; cc < count; ++cc) {
-      const auto c = static_cast<std::size_t>(cc);
+      const std::size_t c = near[cc];
       const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
       const double* bi = &p_.box[4 * i];
       const double* bj = &p_.box[4 * j];
       const bool boxes = bi[0] <= bj[2] && bj[0] <= bi[2] && bi[1] <= bj[3] && bj[1] <= bi[3];
-      if (!boxes || !overlap_geometry(p_.world_vertices(i), p_.world_vertices(j), {x[i], x[n_ + i]},
-                                      {x[j], x[n_ + j]}, scratch, g)) {
+      bool apart = !boxes;
+      if (!apart) { // separating axis (cached per pair) before the clipping
+        const int e = separating_edge(p_.world_vertices(i), p_.world_vertices(j), separator_[c]);
+        separator_[c] = static_cast<std::int16_t>(e);
+        apart = e >= 0;
+      }
+      if (apart || !overlap_geometry(p_.world_vertices(i), p_.world_vertices(j), {x[i], x[n_ + i]},
+                                     {x[j], x[n_ + j]}, scratch, g)) {
         touching_[c] = 0;
         spring_[c] = 0.0;
         continue;
@@ -303,14 +406,29 @@ void Solver::narrow_phase() {
     }
   }
   contacts_ = touching;
+  profile_.contact_evaluations += touching;
 }
 
 void Solver::bond_forces() {
   if (!bonds_) return;
   PoseView pose{d_[0].data(), d_[0].data() + n_, d_[0].data() + 2 * n_, n_};
   const std::size_t detached = bonds_->update(pose, bond_out_);
-  if (detached > 0) {
-    refresh_bond_exclusions(); // the broad phase rebuilds at the next step
+  if (detached > 0) detach_bonds();
+}
+
+void Solver::detach_bonds() {
+  // The bonds that detached in this update: their pairs become contact
+  // candidates and their particles active (paper §4.1), added to the list at
+  // the next broad phase without a rebuild.
+  const bool detection = settings_.contact.stiffness != 0.0; // else nothing is ever detected
+  for (std::size_t b = 0; b < bond_intact_.size(); ++b) {
+    if (!bond_intact_[b] || bonds_->intact(b)) continue;
+    bond_intact_[b] = 0;
+    const std::uint32_t i = bond_master_[b], j = bond_slave_[b];
+    if (!detection) continue;
+    broad_.detach(pair_key(i, j), i, j);
+    detached_ends_.push_back(i);
+    detached_ends_.push_back(j);
   }
 }
 
@@ -327,56 +445,80 @@ void Solver::update_external_forces(double t) {
 
 void Solver::gather_forces(double t) {
   if (has_external_forces_) update_external_forces(t);
-  std::fill(f_int_.begin(), f_int_.end(), 0.0);
+  // The interaction forces (contacts in slot order, then bonds in bond order,
+  // Eq. 5) scattered onto the particles and turned into accelerations,
+  // Eq. (4): M·ẍ = f + g (+ external group forces); terms a scene does not
+  // have (f_ext, g) are left out rather than added as zeros. In parallel each
+  // thread owns a block of particles and streams through all slots and bonds,
+  // adding only to its own particles: every particle receives the same
+  // additions in the same order as in the serial pass, so the bits are the
+  // same for any thread count (a per-particle gather through index lists was
+  // tried first: same bits, but its random reads of the bond forces made it
+  // 2× slower once the bond state no longer fits in the cache).
+  const double gx = settings_.gravity.x, gy = settings_.gravity.y;
+  const int terms = has_external_forces_ ? 2 : (gx != 0.0 || gy != 0.0) ? 1 : 0;
+  const double* x = d_[0].data();
+  const double* im = p_.inv_mass.data();
+  const double* fe = f_ext_.data();
   double* fx = f_int_.data();
   double* fy = fx + n_;
   double* fm = fy + n_;
-  const double* x = d_[0].data();
-  // Contacts, in slot order (deterministic for any thread count).
-  for (std::size_t c = 0; c < keys_.size(); ++c) {
-    if (!touching_[c]) continue;
-    const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
-    const Vec2 f = pair_force_[c], at = pair_point_[c];
-    fx[j] += f.x, fy[j] += f.y;
-    fx[i] -= f.x, fy[i] -= f.y;
-    fm[j] += cross(at - Vec2{x[j], x[n_ + j]}, f);
-    fm[i] -= cross(at - Vec2{x[i], x[n_ + i]}, f);
-  }
-  // Bonds, Eq. (5), in bond order.
-  if (bonds_) {
+  double* acc = accel_.data();
+  const std::size_t n = n_;
+  const auto scatter = [&](std::size_t lo, std::size_t hi) {
+    const std::size_t len = hi - lo; // q is owned if q − lo < len (unsigned)
+    for (std::size_t i = lo; i < hi; ++i) fx[i] = 0.0, fy[i] = 0.0, fm[i] = 0.0;
+    for (const std::uint32_t c : near_pairs_) { // only near pairs can touch, ascending
+      if (!touching_[c]) continue;
+      const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
+      const Vec2 f = pair_force_[c], at = pair_point_[c];
+      if (j - lo < len) fx[j] += f.x, fy[j] += f.y, fm[j] += cross(at - Vec2{x[j], x[n + j]}, f);
+      if (i - lo < len) fx[i] -= f.x, fy[i] -= f.y, fm[i] -= cross(at - Vec2{x[i], x[n + i]}, f);
+    }
     const std::uint32_t* master = bond_master_.data();
     const std::uint32_t* slave = bond_slave_.data();
-    for (std::size_t b = 0; b < bond_out_.size(); ++b) {
-      const BondForce& f = bond_out_[b];
+    const BondForce* out = bond_out_.data();
+    const std::size_t bonds = bond_out_.size();
+    for (std::size_t b = 0; b < bonds; ++b) {
+      const BondForce& f = out[b];
       const std::size_t i = master[b], j = slave[b];
-      fx[j] += f.force_on_slave.x, fy[j] += f.force_on_slave.y;
-      fx[i] -= f.force_on_slave.x, fy[i] -= f.force_on_slave.y;
-      fm[i] += f.moment_on_master;
-      fm[j] += f.moment_on_slave;
+      if (j - lo < len) fx[j] += f.force_on_slave.x, fy[j] += f.force_on_slave.y;
+      if (i - lo < len) fx[i] -= f.force_on_slave.x, fy[i] -= f.force_on_slave.y;
+      if (i - lo < len) fm[i] += f.moment_on_master;
+      if (j - lo < len) fm[j] += f.moment_on_slave;
     }
-  }
-  // Accelerations, Eq. (4): M·ẍ = f + g (+ external group forces).
-  const double gx = settings_.gravity.x, gy = settings_.gravity.y;
-  // Without external forces f_ext_ is zero and without gravity g is: the
-  // terms are left out rather than added as zeros (same results).
-  const double* im = p_.inv_mass.data();
-  double* acc = accel_.data();
-  if (has_external_forces_) {
-    const double* fe = f_ext_.data();
-    for (std::size_t i = 0; i < n_; ++i) {
-      acc[i] = (fx[i] + fe[i]) * im[i] + gx;
-      acc[n_ + i] = (fy[i] + fe[n_ + i]) * im[n_ + i] + gy;
-      acc[2 * n_ + i] = (fm[i] + fe[2 * n_ + i]) * im[2 * n_ + i];
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (terms == 2) {
+        acc[i] = (fx[i] + fe[i]) * im[i] + gx;
+        acc[n + i] = (fy[i] + fe[n + i]) * im[n + i] + gy;
+        acc[2 * n + i] = (fm[i] + fe[2 * n + i]) * im[2 * n + i];
+      } else if (terms == 1) {
+        acc[i] = fx[i] * im[i] + gx;
+        acc[n + i] = fy[i] * im[n + i] + gy;
+        acc[2 * n + i] = fm[i] * im[2 * n + i];
+      } else {
+        acc[i] = fx[i] * im[i];
+        acc[n + i] = fy[i] * im[n + i];
+        acc[2 * n + i] = fm[i] * im[2 * n + i];
+      }
     }
-  } else if (gx != 0.0 || gy != 0.0) {
-    for (std::size_t i = 0; i < n_; ++i) {
-      acc[i] = fx[i] * im[i] + gx;
-      acc[n_ + i] = fy[i] * im[n_ + i] + gy;
-    }
-    for (std::size_t i = 2 * n_; i < 3 * n_; ++i) acc[i] = f_int_[i] * im[i];
+  };
+  if (n < settings_.parallel_min_particles || omp_get_max_threads() == 1) {
+    scatter(0, n);
   } else {
-    for (std::size_t k = 0; k < 3 * n_; ++k) acc[k] = f_int_[k] * im[k];
+#pragma omp parallel
+    {
+      const auto me = static_cast<std::size_t>(omp_get_thread_num());
+      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+      scatter(n * me / threads, n * (me + 1) / threads);
+    }
   }
+  // Platen friction (uniaxial test), from the support forces just gathered;
+  // it corrects the accelerations of its particles (kinematics.hpp).
+  for (Group& grp : groups_)
+    if (grp.friction > 0.0)
+      apply_platen_friction(grp, n_, x, f_int_.data(), p_.mass.data(), im,
+                            grp.mode[1] == DofMode::velocity ? grp.profile[1].acceleration(t) : 0.0, f_ext_.data(), acc);
   // Prescribed dofs follow their velocity history; groups' reactions.
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     const Group& grp = groups_[g];
@@ -405,8 +547,10 @@ StepResult Solver::account_energy() {
   const double* v = d_[1].data();
   // Contact powers at the new velocities: the rate at which elastic energy is
   // stored (−f_el·v_rel) and at which damping and friction dissipate.
+  // Only near pairs can touch (narrow_phase), and they are ascending: the
+  // same sum as over all slots.
   double p_el = 0.0, p_diss = 0.0;
-  for (std::size_t c = 0; c < keys_.size(); ++c) {
+  for (const std::uint32_t c : near_pairs_) {
     if (!touching_[c]) continue;
     const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
     PairBodies b;
@@ -533,6 +677,7 @@ std::array<double, 3> Solver::mean_displacement(std::size_t g) const {
 }
 
 void Solver::save_state(Snapshot& s) const {
+  refresh_initial_energy();
   s.put("step", std::vector<std::int64_t>{static_cast<std::int64_t>(step_)});
   s.put("time", std::vector<double>{time_, dt_, dt_crit_}); // dt_crit_: the oscillator estimate 2/ω_max
   s.put_text("integrator", scheme_name(settings_.scheme));
@@ -563,6 +708,8 @@ void Solver::save_state(Snapshot& s) const {
   // "bond_model_state", not "bond_state": that name is the per-bond state
   // array of the output records (save_output_records).
   s.put_text("bond_model_state", std::move(bond_state));
+  for (std::size_t g = 0; g < groups_.size(); ++g) // platen friction state (only scenes that have it)
+    if (groups_[g].friction > 0.0) s.put("group_" + std::to_string(g) + "_friction_anchor", groups_[g].friction_anchor);
 }
 
 void Solver::save_output_records(Snapshot& s) const {
@@ -633,18 +780,32 @@ void Solver::load_state(const Snapshot& s) {
   pair_point_.assign(keys_.size(), {});
   pair_line_.assign(keys_.size(), 0.0);
   touching_.assign(keys_.size(), 0);
+  separator_.assign(keys_.size(), -1);
+  index_pairs();
   const auto& e = s.f64("energy", 15);
   energy_.kinetic = e[0], energy_.kinetic0 = e[1], energy_.contact_elastic = e[2], energy_.contact_dissipated = e[3];
   energy_.bond_elastic = e[4], energy_.bond_elastic0 = e[5], energy_.bond_dissipated = e[6];
   energy_.gravity_work = e[7], energy_.prescribed_work = e[8], energy_.external_work = e[9];
   power_elastic_ = e[10], power_dissipated_ = e[11], power_prescribed_ = e[12], power_external_ = e[13];
   energy_supplied0_ = e[14];
+  initial_energy_stale_ = false;
   // Snapshots written before the output records existed named the model state "bond_state".
   if (bonds_) bonds_->load_state(s.text(s.has("bond_model_state") ? "bond_model_state" : "bond_state"));
+  for (std::size_t g = 0; g < groups_.size(); ++g)
+    if (groups_[g].friction > 0.0)
+      groups_[g].friction_anchor = s.f64("group_" + std::to_string(g) + "_friction_anchor", groups_[g].members.size());
   refresh_bond_exclusions();
   // The skin reference of the candidate list is part of the state: with it
   // the restarted run rebuilds at exactly the steps the uninterrupted one does.
   broad_.restore(s.f64("broad_phase_reference"), 3 * n_);
+  // Pairs of bonds that detached in the step before the snapshot are added at
+  // the next broad phase (detach_bonds); the snapshot does not say which those
+  // were, so the ends of all detached bonds are queued: the pairs already in
+  // the list are found again and merged away, so the list is the one the
+  // uninterrupted run has (both are every candidate at the reference positions).
+  if (settings_.contact.stiffness != 0.0)
+    for (std::size_t b = 0; b < bond_intact_.size(); ++b)
+      if (!bond_intact_[b]) detached_ends_.push_back(bond_master_[b]), detached_ends_.push_back(bond_slave_[b]);
 }
 
 } // namespace dem

@@ -5,10 +5,12 @@
 // (particles.hpp): derivatives d[0..K−1] for the integrator, interaction
 // forces, accelerations. Candidate contact pairs live in a sorted list of
 // pair keys with one slot per pair; the narrow phase runs in parallel over
-// the slots (OpenMP), each pair writing only its own slot, and the forces are
-// then summed into the particles serially in slot order, so results are
-// bit-identical for any thread count. Bonds (BondModel) write one slot per
-// bond and are summed the same way. Nothing is allocated inside step() except
+// the slots (OpenMP), each pair writing only its own slot. Bonds (BondModel)
+// write one slot per bond. The gather is parallel over blocks of particles:
+// each thread streams through all slots and bonds and adds only to its own
+// particles, so every particle receives the same additions in the same
+// order (slots ascending, then bonds ascending) whatever the thread count:
+// bit-identical results. Nothing is allocated inside step() except
 // when a broad-phase rebuild finds more pairs than ever before (the buffers
 // then grow once).
 //
@@ -48,13 +50,23 @@ struct SolverSettings {
   bool skip_intact_bonded = true;
   double assumed_contacts = 4.0; // contacts assumed per particle for Δt_crit when it has fewer
   double energy_factor = 10.0;   // kinetic energy above this × the energy supplied = unstable
-  std::size_t parallel_min_pairs = 4096; // fewer candidate pairs: the narrow phase runs serially
+  std::size_t parallel_min_pairs = 4096; // fewer near candidate pairs: the narrow phase runs serially
+  // Fewer particles: the force gather (and the vertex update of the narrow
+  // phase) run serially; a fork costs about as much as 1,000 particles' gather.
+  std::size_t parallel_min_particles = 4096;
 };
 
-// Wall-clock seconds spent in each stage (printed at the end of a run).
+// Wall-clock seconds spent in each stage (printed at the end of a run), and
+// counters of the work done, so that a test can check that the solver does
+// only what the scene needs (issue 9 §3).
 struct StageProfile {
   double predict = 0, broad = 0, narrow = 0, bonds = 0, boundary = 0, correct = 0, energy = 0;
   std::size_t steps = 0, rebuilds = 0;
+  std::size_t additions = 0;       // candidate lists extended for detached bonds instead of rebuilt
+  std::size_t pair_tests = 0;      // candidate pairs given the bounding-circle test
+  std::size_t overlap_tests = 0;   // pairs whose circles overlap: box test and polygon clipping
+  std::size_t rotations = 0;       // particles whose world vertices the narrow phase refreshed
+  std::size_t contact_evaluations = 0; // contact-law calls (pairs with a positive overlap)
   std::string report() const;
 };
 
@@ -116,7 +128,10 @@ public:
   std::span<const double> position() const { return {d_[0].data(), 3 * n_}; }
   std::span<const double> velocity() const { return {d_[1].data(), 3 * n_}; }
   std::span<const double> interaction_force() const { return {f_int_.data(), 3 * n_}; }
-  const EnergyLedger& energy() const { return energy_; }
+  const EnergyLedger& energy() const {
+    refresh_initial_energy();
+    return energy_;
+  }
   std::size_t contact_count() const { return contacts_; }
   std::size_t candidate_count() const { return keys_.size(); }
   const std::vector<Group>& groups() const { return groups_; }
@@ -125,6 +140,9 @@ public:
   // Mean displacement of group g's particles from their initial position.
   std::array<double, 3> mean_displacement(std::size_t g) const;
   const StageProfile& profile() const { return profile_; }
+  // Profile with the calling thread's CPU time instead of wall time (for
+  // one-thread benchmarks on a loaded machine; worker threads are not counted).
+  void set_profile_cpu_time(bool on) { profile_cpu_time_ = on; }
   const BondModel* bonds() const { return bonds_.get(); }
   const SolverSettings& settings() const { return settings_; }
   double skin() const { return broad_.skin(); }
@@ -153,6 +171,8 @@ private:
   StepResult account_energy();
   void impose_kinematics(double t);
   void refresh_bond_exclusions();
+  void detach_bonds();
+  void index_pairs();
   void estimate_critical_time_step();
   DofArrays dofs();
   double kinetic_energy() const;
@@ -182,18 +202,38 @@ private:
   std::vector<Vec2> pair_force_, pair_elastic_, pair_point_;
   std::vector<double> pair_line_; // contact-line length, m
   std::vector<std::uint8_t> touching_;
+  // Per slot the edge that separated the pair last (separating_edge), or −1:
+  // a cache that only saves work (not state: −1 after a rebuild or restart).
+  std::vector<std::int16_t> separator_, new_separator_;
+  // Particles of bonds detached since the last broad phase (pairs to add),
+  // and the keys found for them.
+  std::vector<std::uint32_t> detached_ends_;
+  std::vector<std::uint64_t> added_keys_;
   std::size_t contacts_ = 0;
   std::vector<OverlapScratch> scratch_; // one per thread
+  // Derived from keys_ whenever it changes (index_pairs): the particles that
+  // appear in a candidate pair (ascending).
+  std::vector<std::uint32_t> pair_particles_;
+  // This step's slots whose bounding circles overlap (ascending), the
+  // particles whose vertices they need, and a flag per particle.
+  std::vector<std::uint32_t> near_pairs_, rotate_list_;
+  std::vector<std::uint8_t> needs_vertices_;
 
   std::vector<BondForce> bond_out_;
   // Bond end points, cached once (they never change): the gather loop then
   // makes no virtual call per bond.
   std::vector<std::uint32_t> bond_master_, bond_slave_;
+  std::vector<std::uint8_t> bond_intact_; // intact at the last look (detach_bonds)
 
-  EnergyLedger energy_;
+  // The initial kinetic energy after set_initial_velocity calls, summed once
+  // when next needed (one O(N) sum per call made setting N velocities O(N²)).
+  void refresh_initial_energy() const;
+  mutable bool initial_energy_stale_ = false;
+  mutable EnergyLedger energy_;
   double power_elastic_ = 0, power_dissipated_ = 0, power_prescribed_ = 0, power_external_ = 0;
-  double energy_supplied0_ = 0;
+  mutable double energy_supplied0_ = 0;
   StageProfile profile_;
+  bool profile_cpu_time_ = false;
 };
 
 } // namespace dem
