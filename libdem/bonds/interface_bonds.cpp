@@ -12,6 +12,10 @@
 #include <random>
 #include <tuple>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace dem {
 
 // ---------------------------------------------------------------- topology
@@ -473,13 +477,16 @@ inline void store2(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
 
 // Bit j set if lane j violates f1 > 0 or f2 > 0, i.e. fails f1 ≤ 0 ∧ f2 ≤ 0
 // (NaN counts as violating, as in return_map).
+// With the intrinsics the two compares, their and and the sign-bit mask
+// stay in the vector unit (the generic vector code went through four
+// scalar moves per pair, measured in perf annotate).
 inline std::uint32_t violating_lanes(Lanes f1, Lanes f2) {
-  const Lanes zero{0.0, 0.0};
-  const auto elastic = (f1 <= zero) & (f2 <= zero);
 #if defined(__SSE2__)
-  return static_cast<std::uint32_t>(~__builtin_ia32_movmskpd(reinterpret_cast<Lanes>(elastic)) & 3);
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d elastic = _mm_and_pd(_mm_cmple_pd(f1, zero), _mm_cmple_pd(f2, zero));
+  return static_cast<std::uint32_t>(~_mm_movemask_pd(elastic) & 3);
 #else
-  return (elastic[0] ? 0u : 1u) | (elastic[1] ? 0u : 2u);
+  return (f1[0] <= 0.0 && f2[0] <= 0.0 ? 0u : 1u) | (f1[1] <= 0.0 && f2[1] <= 0.0 ? 0u : 2u);
 #endif
 }
 
@@ -538,7 +545,11 @@ DEM_HOT_INLINE void InterfaceBondModel::step_bond(std::size_t b, BondForce& out,
     out = BondForce{};
     return;
   }
-  elastic += update_yielding(b, out, dissipated, detached);
+  // n_ip = 8 (the §5 samples) with the point count known to the compiler:
+  // the point loops unroll, the chunk and odd-point bookkeeping folds away
+  // (the same operations in the same order, so the same bits).
+  elastic += n_ip_ == 8 ? update_yielding<8>(b, out, dissipated, detached)
+                        : update_yielding<0>(b, out, dissipated, detached);
 }
 
 InterfaceLaw InterfaceBondModel::hot_law(std::size_t b) const {
@@ -557,23 +568,22 @@ InterfaceLaw InterfaceBondModel::hot_law(std::size_t b) const {
   return L;
 }
 
-[[gnu::noinline]] double InterfaceBondModel::yield_point(std::size_t b, std::size_t k, double sn0, double st0,
+DEM_HOT_INLINE double InterfaceBondModel::yield_point(const InterfaceLaw& L, double* sn, double* st, double* ka,
+                                                         double sn0, double st0, KappaShares& shares,
                                                          bool& softened) {
-  const InterfaceLaw L = hot_law(b);
-  double* sn = history(b);
-  double* st = sn + n_ip_;
-  double* ka = st + n_ip_;
-  const PointReturn r = return_map(L, sn0, st0, ka[k], sn[k], st[k]);
-  softened = softened || (r.kappa >= 1.0 && ka[k] < 1.0);
-  sn[k] = r.sigma_n;
-  st[k] = r.sigma_t;
-  ka[k] = r.kappa;
-  shares_[b].n += r.dk_n;
-  shares_[b].t += r.dk_t;
+  const PointReturn r = return_map(L, sn0, st0, *ka, *sn, *st);
+  softened = softened || (r.kappa >= 1.0 && *ka < 1.0);
+  *sn = r.sigma_n;
+  *st = r.sigma_t;
+  *ka = r.kappa;
+  shares.n += r.dk_n;
+  shares.t += r.dk_t;
   return r.dissipated;
 }
 
-[[gnu::noinline]] double InterfaceBondModel::update_yielding(std::size_t b, BondForce& out, double& dissipated, std::size_t& detached) {
+template <std::size_t N>
+[[gnu::noinline]] double InterfaceBondModel::update_yielding(std::size_t b, BondForce& out, double& dissipated,
+                                                             std::size_t& detached) {
   const EdgeKinematics e = kinematics(b); // the same bits as the hot path's
   if (state_[b] == kVirgin) {
     fill_point_history(b); // from the previous end-point displacements
@@ -585,7 +595,7 @@ InterfaceLaw InterfaceBondModel::hot_law(std::size_t b) const {
   const double dun = e.un - last.un, dut = e.ut - last.ut, ddn = e.dn - last.dn, ddt = e.dt - last.dt;
   last = VirginState{e.un, e.ut, e.dn, e.dt};
   const BondHot& g = hot_[b];
-  const std::size_t n = n_ip_;
+  const std::size_t n = N != 0 ? N : n_ip_;
   double* sn = history(b);
   double* st = sn + n;
   double* ka = st + n;
@@ -612,6 +622,11 @@ InterfaceLaw InterfaceBondModel::hot_law(std::size_t b) const {
   for (std::size_t c0 = 0; c0 < n; c0 += kChunk) {
     const std::size_t c1 = std::min(n, c0 + kChunk);
     std::uint32_t violating = 0; // bit k − c0
+    // Pass 1 also sums the trial stresses into copies of the sums (the same
+    // operations in the same order as pass 3): if no point of the chunk
+    // violates f1 or f2 the trial state is the final one and pass 3 is
+    // skipped, with the same bits.
+    Lanes q_sn = s_sn, q_st = s_st, q_xsn = s_xsn, q_sn2 = s_sn2, q_st2 = s_st2;
     std::size_t k = c0;
     for (; k + 1 < c1; k += 2) {
       const Lanes x = load2(xi_half + k);
@@ -626,6 +641,11 @@ InterfaceLaw InterfaceBondModel::hot_law(std::size_t b) const {
       store2(sn_start + (k - c0), sn0);
       store2(st_start + (k - c0), st0);
       violating |= violating_lanes(f1, f2) << (k - c0);
+      q_sn += snt;
+      q_st += stt;
+      q_xsn += x * snt;
+      q_sn2 += snt * snt;
+      q_st2 += stt * stt;
     }
     if (k < c1) { // the odd last point, the same operations in one lane
       const double x = xi_half[k];
@@ -641,10 +661,28 @@ InterfaceLaw InterfaceBondModel::hot_law(std::size_t b) const {
       st_start[k - c0] = st0;
       if (!(f1 <= 0.0 && f2 <= 0.0)) violating |= std::uint32_t{1} << (k - c0);
     }
+    if (violating == 0) {
+      s_sn = q_sn;
+      s_st = q_st;
+      s_xsn = q_xsn;
+      s_sn2 = q_sn2;
+      s_st2 = q_st2;
+      if (k < c1) {
+        r_sn = sn[k];
+        r_st = st[k];
+        r_xsn = xi_half[k] * sn[k];
+        r_sn2 = sn[k] * sn[k];
+        r_st2 = st[k] * st[k];
+      }
+      continue;
+    }
+    // The law once per bond and chunk, not per returning point.
+    const InterfaceLaw L = hot_law(b);
     while (violating != 0) {
       const auto j = static_cast<std::size_t>(std::countr_zero(violating));
       violating &= violating - 1;
-      plastic_work += yield_point(b, c0 + j, sn_start[j], st_start[j], softened);
+      plastic_work += yield_point(L, sn + c0 + j, st + c0 + j, ka + c0 + j, sn_start[j], st_start[j],
+                                  shares_[b], softened);
     }
     for (k = c0; k + 1 < c1; k += 2) {
       const Lanes x = load2(xi_half + k);

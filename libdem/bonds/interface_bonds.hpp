@@ -47,7 +47,8 @@
 // Δu_k = δū + ½ξ_k δΔ from the bond's last ū and Δ (the record the
 // closed-form path keeps anyway). The trial state and the elastic check run
 // over two points per SSE2 register; only the points that violate f1 or f2
-// take the return mapping (return_map, out of line). The shares κ_n, κ_t
+// take the return mapping (return_map, in a second pass). For n_ip = 8 the
+// update is compiled with the point count known (unrolled loops). The shares κ_n, κ_t
 // are summed per bond (they only feed the mode of export_bonds), u^p is
 // derived for output (u^p = u − σ/K), the elastic energy is summed in the
 // same loop.
@@ -166,11 +167,16 @@ private:
   // Everything but the closed-form path (kept out of line so that the hot
   // loop keeps its kinematics in registers): returns the bond's elastic
   // energy, adds its dissipation to `dissipated`, counts a detachment.
+  // N: n_ip if known at compile time (8), else 0 (n_ip_).
+  template <std::size_t N>
   double update_yielding(std::size_t b, BondForce& out, double& dissipated, std::size_t& detached);
-  // Return mapping of point k of bond b, whose trial stress (stored in the
-  // history) violates f1 or f2; σ at the start of the step (sn0, st0).
-  // Returns the plastic work (J/m²); sets `softened` if κ reached 1.
-  double yield_point(std::size_t b, std::size_t k, double sn0, double st0, bool& softened);
+  // Return mapping of one point of a bond with law L, whose trial stress
+  // (*sn, *st, in the history) violates f1 or f2; σ at the start of the step
+  // (sn0, st0). Adds the shares of Δκ to the bond's, returns the plastic
+  // work (J/m²); sets `softened` if κ reached 1.
+  struct KappaShares;
+  static double yield_point(const InterfaceLaw& L, double* sn, double* st, double* ka, double sn0, double st0,
+                            KappaShares& shares, bool& softened);
   // The law of bond b with the stored 1/Δu^p (no division).
   InterfaceLaw hot_law(std::size_t b) const;
   double* history(std::size_t b) { return history_.data() + history_offset_ + b * 3 * n_ip_; }

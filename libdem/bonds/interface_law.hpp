@@ -214,9 +214,32 @@ DEM_LAW_INLINE PointReturn return_map(const InterfaceLaw& law, double sigma_n0, 
 
   const double tol = 1e-13 * (law.sigma_n_max + law.sigma_t_max);
   const bool softening = kappa0 < 1.0;
-  detail::Moduli m = detail::moduli(law, softening);
-  detail::Multipliers r = detail::solve_active_set(law, m, f1, f2, tau_tr, tol);
-  double dk_n = m.a * r.l1, dk_t = m.b * r.l2;
+  detail::Moduli m;
+  detail::Multipliers r;
+  double dk_n = 0.0, dk_t = 0.0;
+  // The common case after the peak (about half of all returns): a softening
+  // tension return that stays below κ = 1. It is the first set that
+  // solve_active_set tries for f1 > 0 ≥ f2, with the same expressions, so
+  // the same bits; only A11 and A21 are needed to decide it.
+  if (f1 > 0.0 && f2 <= 0.0 && softening && !law.brittle) {
+    m.a = law.inv_du_n_plastic;
+    m.b = law.inv_du_t_plastic;
+    m.A11 = law.K_n - law.sigma_n_max * m.a;
+    m.A21 = law.K_n * law.tan_phi - law.sigma_t_max * m.a;
+    if (m.A11 > 0.0) {
+      r.l1 = f1 / m.A11;
+      dk_n = m.a * r.l1;
+      dk_t = m.b * r.l2;
+      if (r.l1 >= 0.0 && f2 - m.A21 * r.l1 <= tol && !(kappa0 + dk_n + dk_t > 1.0)) {
+        r.mode = ReturnMode::tension;
+        goto plastic_corrector;
+      }
+    }
+  }
+  m = detail::moduli(law, softening);
+  r = detail::solve_active_set(law, m, f1, f2, tau_tr, tol);
+  dk_n = m.a * r.l1;
+  dk_t = m.b * r.l2;
   if (softening && law.brittle) {
     // Snapping law: no softening branch to follow; split the loss of
     // cohesion in the proportion of the two surfaces' violations.
@@ -240,6 +263,7 @@ DEM_LAW_INLINE PointReturn return_map(const InterfaceLaw& law, double sigma_n0, 
                          tau_tr, tol);
   }
 
+plastic_corrector:
   // Plastic corrector with the flow rule (11).
   out.dup_n = r.l1 + law.tan_psi * r.l2;
   out.dup_t = sign_t * r.l2;

@@ -331,14 +331,16 @@ TEST_CASE("a format-1 checkpoint is refused with a message naming the format", "
 }
 
 TEST_CASE("the compact yielded path follows advance_point at every point", "[bonds][interface]") {
-  // One interface, n_ip = 5 (two SIMD pairs and a lone point), pulled open,
+  // One interface, n_ip = 5 (two SIMD pairs and a lone point; the generic
+  // update) and n_ip = 8 (the update compiled for 8 points), pulled open,
   // slid and rotated back and forth into softening. A reference PointState
   // per point goes through advance_point with the point's increments
   // (u_k = u^p_k + σ_k/K from point(), i.e. from the bond's ū and Δ); σ and
   // κ must agree to round-off, the dissipation too (relative 1e-6: the
   // reference sums per point, the model per bond).
   const ParticleMesh mesh = square_grid(2, 1, a);
-  InterfaceBondModel model(mesh, paper_bonds(5), 1);
+  const long long n_ip = GENERATE(5, 8);
+  InterfaceBondModel model(mesh, paper_bonds(n_ip), 1);
   const InterfaceLaw L = model.law(0);
   const std::size_t n = model.points_per_bond();
   Poses pose(mesh);
