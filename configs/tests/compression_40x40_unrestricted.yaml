@@ -11,7 +11,8 @@ material:
   density: 2500          # kg/m³
 contact:
   stiffness: 1.0e9       # Pa (paper: E_p = 100 kN/cm²): particles meeting again after their bonds broke
-  friction: 0.5          # not given for §4; Coulomb friction of broken pairs (tan φ ≈ 0.5, φ = 26.6°)
+  friction: 0.0          # μ = 0: §4.4.1 sets damping and friction to zero, §4.4.2 uses "the same
+                         # parameter set" (and §5.2.1 again μ = 0); one rule for tests and studies
 gravity: [0.0, 0.0]
 integrator:
   scheme: gear6

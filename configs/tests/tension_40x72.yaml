@@ -14,14 +14,15 @@ integrator:
   scheme: gear6          # as in the paper
 time:
   dt: 5.0e-7             # s, the paper's time step
-  end: 0.06              # s; a stop condition normally ends the run first
+  end: 0.15              # s; a stop condition normally ends the run first
 uniaxial:
   enabled: true
   load: tension
   drive: symmetric       # top and bottom rows move apart, each at half the velocity
   platen: unrestricted
-  strain_rate: 0.05      # 1/s: halving it changes the peak by < 1 % (docs/uniaxial.md)
-  ramp_time: 1.0e-3      # s: linear velocity ramp (paper's ref. [33])
+  strain_rate: 0.025     # 1/s: halving it changes the peak by < 1 % and the post-peak stress-Δw
+                         # curve by < 0.02 σ_peak; 0.05 is quasi-static before the peak only (docs/uniaxial.md)
+  ramp_time: 2.0e-3      # s: linear velocity ramp (paper's ref. [33]), scaled with the rate
   stop_stress_fraction: 0.1    # stop when the stress has fallen to 10 % of its peak (w/w_c ≈ 0.5 on Hordijk)
   gauge_length: 0.05     # m, l_me = 5 cm
 output:

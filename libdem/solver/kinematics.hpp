@@ -51,6 +51,11 @@ struct GroupConfig {
   DofRule x, y, rotation;
   std::vector<double> force{0.0, 0.0, 0.0}; // total external force fx, fy (N/m) and moment (N) on the group
   double force_ramp_time = 0.0;    // s: the force rises linearly from 0 over this time
+  // Platen friction on the members' free x dof (uniaxial test, platen =
+  // friction; not a `groups:` key): Coulomb coefficient μ (0: none) and the
+  // stick stiffness per unit particle diameter (N/m²).
+  double platen_friction = 0.0;
+  double platen_stiffness = 0.0;
 };
 
 // A resolved group.
@@ -61,6 +66,12 @@ struct Group {
   VelocityProfile profile[3];
   double force[3] = {0.0, 0.0, 0.0}; // total, shared equally among members
   double force_ramp_time = 0.0;      // s
+  // Platen friction (GroupConfig::platen_friction), per member: the stick
+  // stiffness k_s (N/m), the lever arm from the centre to the platen face in
+  // y (m) and the x position at which the stick spring is relaxed (state,
+  // moved by slip; checkpointed by the solver).
+  double friction = 0.0;
+  std::vector<double> friction_stiffness, friction_arm, friction_anchor;
   // Fraction of the force applied at time t.
   double force_factor(double t) const { return force_ramp_time > 0.0 && t < force_ramp_time ? t / force_ramp_time : 1.0; }
 };
@@ -69,5 +80,16 @@ struct Group {
 // Throws ConfigError-like Error(bad_config) with `key` if it selects nothing.
 Group resolve_group(const GroupConfig& cfg, const std::string& key, const Particles& p,
                     const std::vector<double>& position);
+
+// Coulomb friction of a platen on the members of `g` (g.friction > 0): a
+// stick spring F_x = −k_s·(x − a) limited to |F_x| ≤ μ·|N|, N the support
+// force of the platen on the particle in y (from the interaction forces
+// `f_int`, the particle's mass and the prescribed y acceleration `a_y`);
+// beyond the limit the particle slides and the anchor a follows it. F_x acts
+// at the platen face, so it also exerts the moment −arm·F_x. Adds to `f_ext`
+// (3N: x, y, θ blocks), so the solver's ledger counts its work as external,
+// and the matching accelerations to `acc` (which already hold the rest).
+void apply_platen_friction(Group& g, std::size_t n, const double* x, const double* f_int, const double* mass,
+                           const double* inv_mass, double a_y, double* f_ext, double* acc);
 
 } // namespace dem

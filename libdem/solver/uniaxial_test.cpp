@@ -1,5 +1,6 @@
 #include "libdem/solver/uniaxial_test.hpp"
 
+#include "libdem/core/error.hpp"
 #include "libdem/solver/solver.hpp"
 
 #include <algorithm>
@@ -21,8 +22,17 @@ void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c) {
          {"symmetric", "one_sided"});
   s.text("uniaxial.platen", &c.platen, "unrestricted",
          "unrestricted: boundary particles free sideways and in rotation (teflon/brush platens); restricted: sideways "
-         "motion and rotation fixed (high-friction platens)",
-         {"unrestricted", "restricted"});
+         "motion and rotation fixed (high-friction platens); friction: in between, Coulomb friction "
+         "uniaxial.platen_friction of the platen on each boundary particle (rotation free)",
+         {"unrestricted", "restricted", "friction"});
+  s.real("uniaxial.platen_friction", &c.platen_friction, 0.0, "1",
+         "platen = friction: Coulomb coefficient mu between platen and boundary particles, |F_x| <= mu |N| with N the "
+         "platen's normal force on the particle (0: unrestricted, large: restricted)",
+         Range::at_least(0));
+  s.real("uniaxial.platen_stiffness", &c.platen_stiffness, 1.0e11, "N/m^2",
+         "platen = friction: stick stiffness of the platen per unit particle diameter (k_s = this x d), much stiffer "
+         "than a bond so that sticking holds the particle nearly as a restricted platen does",
+         Range::greater_than(0));
   s.real("uniaxial.strain_rate", &c.strain_rate, 0.0, "1/s",
          "final nominal strain rate (magnitude); the row velocity is this times the specimen height",
          Range::at_least(0));
@@ -41,6 +51,10 @@ void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c) {
          Range::greater_than(0));
   s.real("uniaxial.gauge_spacing", &c.gauge_spacing, 0.0, "m",
          "distance between the starts of successive gauges (0: a quarter of the gauge length)", Range::at_least(0));
+  s.integer("uniaxial.gauge_columns", &c.gauge_columns, 0,
+            "the gauges are also recorded in this many equal columns across the width (col<c>_gauge_<k>), so that an "
+            "inclined crack is held column by column; 0: round(width / gauge_length), 1: full-width gauges only",
+            Range::at_least(0));
 }
 
 void validate_uniaxial_config(const config::Schema& s, const UniaxialConfig& c, double end_time,
@@ -54,6 +68,10 @@ void validate_uniaxial_config(const config::Schema& s, const UniaxialConfig& c, 
   if (c.stop_strain * sign < 0.0)
     s.fail("uniaxial.stop_strain", std::string("has the wrong sign for ") + c.load + " (" +
                                        (sign > 0 ? "must be positive" : "must be negative") + ")");
+  if (c.platen == "friction" && !(c.platen_friction > 0.0))
+    s.fail("uniaxial.platen_friction", "must be positive for platen = friction (0 is the unrestricted platen)");
+  if (c.platen != "friction" && c.platen_friction > 0.0)
+    s.fail("uniaxial.platen_friction", "is set but uniaxial.platen is '" + c.platen + "' (use platen: friction)");
   for (const GroupConfig& g : user_groups)
     if (g.name == "top" || g.name == "bottom")
       s.fail("groups", "group name '" + g.name + "' is taken by the uniaxial test's boundary rows");
@@ -89,6 +107,7 @@ std::vector<GroupConfig> uniaxial_groups(const UniaxialConfig& c, double height)
       g.y.ramp_time = c.ramp_time;
     }
     if (c.platen == "restricted") g.x.mode = g.rotation.mode = "fixed";
+    if (c.platen == "friction") g.platen_friction = c.platen_friction, g.platen_stiffness = c.platen_stiffness;
   }
   return out;
 }
@@ -116,28 +135,53 @@ UniaxialMonitor::UniaxialMonitor(const UniaxialConfig& c, const Solver& s, const
                                              std::to_string(hi - lo) + " m: height " + std::to_string(box_.height()) +
                                              " m less a particle diameter)");
   const double spacing = c.gauge_spacing > 0.0 ? c.gauge_spacing : 0.25 * l;
-  // Band b holds the particles near the line y = lo + b·spacing… but gauge ends
-  // need not fall on a common grid when l is not a multiple of the spacing, so
-  // each end gets its own band; equal ends share one.
-  std::vector<double> band_y;
-  auto band_of = [&](double y) {
-    for (std::size_t b = 0; b < band_y.size(); ++b)
-      if (std::abs(band_y[b] - y) < 1e-12) return b;
-    band_y.push_back(y);
-    std::vector<std::uint32_t> members;
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::abs(y_ref_[i] - y) <= half_band) members.push_back(static_cast<std::uint32_t>(i));
-    bands_.push_back(std::move(members));
-    return band_y.size() - 1;
+  // Columns across the width: by default about as wide as the gauge is long
+  // (a laboratory's gauges at a series of positions across the width).
+  columns_ = c.gauge_columns > 0 ? static_cast<std::size_t>(c.gauge_columns)
+                                 : static_cast<std::size_t>(std::max(1.0, std::round(box_.width() / l)));
+  const double column_width = box_.width() / static_cast<double>(columns_);
+  // Band (y, column) holds the particles whose initial centre lies within
+  // half a band of the line y (and in the column; column 0: the whole
+  // width). Gauge ends need not fall on a common grid when l is not a
+  // multiple of the spacing, so each end gets its own band; equal ends share.
+  struct BandKey {
+    double y;
+    std::size_t column;
   };
+  std::vector<BandKey> band_keys;
+  auto band_of = [&](double y, std::size_t column) {
+    for (std::size_t b = 0; b < band_keys.size(); ++b)
+      if (band_keys[b].column == column && std::abs(band_keys[b].y - y) < 1e-12) return b;
+    band_keys.push_back({y, column});
+    // Column c ≥ 1 spans [x0, x0 + width) (the last one also takes x = xmax).
+    const double x0 = column > 0 ? box_.xmin + static_cast<double>(column - 1) * column_width : box_.xmin;
+    std::vector<std::uint32_t> members;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::abs(y_ref_[i] - y) > half_band) continue;
+      if (column > 0 && (pos[i] < x0 || (pos[i] >= x0 + column_width && column < columns_))) continue;
+      members.push_back(static_cast<std::uint32_t>(i));
+    }
+    bands_.push_back(std::move(members));
+    return band_keys.size() - 1;
+  };
+  std::vector<double> starts;
   for (std::size_t k = 0;; ++k) {
     const double y0 = lo + static_cast<double>(k) * spacing;
     if (y0 + l > hi + 1e-12) break;
-    Gauge g{y0, y0 + l, band_of(y0), band_of(y0 + l)};
-    if (bands_[g.lower].empty() || bands_[g.upper].empty())
-      schema.fail("uniaxial.gauge_length", "gauge " + std::to_string(k) + " ends where there are no particles");
-    gauges_.push_back(g);
+    starts.push_back(y0);
   }
+  width_gauges_ = starts.size();
+  const std::size_t column_sets = columns_ >= 2 ? columns_ : 0;
+  for (std::size_t column = 0; column <= column_sets; ++column)
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      const double y0 = starts[k];
+      Gauge g{y0, y0 + l, band_of(y0, column), band_of(y0 + l, column)};
+      if (bands_[g.lower].empty() || bands_[g.upper].empty())
+        schema.fail(column == 0 ? "uniaxial.gauge_length" : "uniaxial.gauge_columns",
+                    "gauge " + std::to_string(k) + (column == 0 ? "" : " of column " + std::to_string(column - 1)) +
+                        " ends where there are no particles" + (column == 0 ? "" : " (fewer, wider columns)"));
+      gauges_.push_back(g);
+    }
   elong_.assign(gauges_.size(), 0.0);
   gauge_se_.assign(gauges_.size(), 0.0);
   gauge_ee_.assign(gauges_.size(), 0.0);
@@ -157,17 +201,34 @@ std::string UniaxialMonitor::header_comments() const {
   std::snprintf(buf, sizeof buf, "# uniaxial %s: width W = %.6g m, height L0 = %.6g m, gauge length l_me = %.6g m\n",
                 cfg_.load.c_str(), box_.width(), box_.height(), cfg_.gauge_length);
   out += buf;
-  for (std::size_t k = 0; k < gauges_.size(); ++k) {
+  for (std::size_t k = 0; k < width_gauges_; ++k) {
     std::snprintf(buf, sizeof buf, "# gauge_%zu: y0 = %.6g m, y1 = %.6g m\n", k, gauges_[k].y0, gauges_[k].y1);
     out += buf;
+  }
+  if (columns_ >= 2) {
+    const double w = box_.width() / static_cast<double>(columns_);
+    for (std::size_t c = 0; c < columns_; ++c) {
+      std::snprintf(buf, sizeof buf, "# col%zu: x0 = %.6g m, x1 = %.6g m (col%zu_gauge_<k>: gauge_<k> in this column)\n",
+                    c, box_.xmin + static_cast<double>(c) * w, box_.xmin + static_cast<double>(c + 1) * w, c);
+      out += buf;
+    }
   }
   return out;
 }
 
 std::string UniaxialMonitor::columns() const {
   std::string out = ",strain [1],stress [Pa],stress_top [Pa],stress_bottom [Pa],E_measured [Pa],dw_rows [m]";
-  for (std::size_t k = 0; k < gauges_.size(); ++k) out += ",gauge_" + std::to_string(k) + " [m]";
-  for (std::size_t k = 0; k < gauges_.size(); ++k) out += ",gauge_" + std::to_string(k) + "_inelastic [m]";
+  // Full-width gauges first (the names dem-post reads), then the columns.
+  // (appends only: GCC 12 warns falsely about "," + std::string under -O2.)
+  auto add = [&](std::size_t g, const char* suffix) {
+    out += ',';
+    if (g >= width_gauges_) out.append("col").append(std::to_string(g / width_gauges_ - 1)).append("_");
+    out.append("gauge_").append(std::to_string(g % width_gauges_)).append(suffix);
+  };
+  for (std::size_t g = 0; g < width_gauges_; ++g) add(g, " [m]");
+  for (std::size_t g = 0; g < width_gauges_; ++g) add(g, "_inelastic [m]");
+  for (std::size_t g = width_gauges_; g < gauges_.size(); ++g) add(g, " [m]");
+  for (std::size_t g = width_gauges_; g < gauges_.size(); ++g) add(g, "_inelastic [m]");
   return out;
 }
 
@@ -217,13 +278,43 @@ std::string UniaxialMonitor::row(const Solver& s) {
     return std::string(buf);
   };
   std::string out = fmt(strain_) + fmt(stress_) + fmt(stress_top_) + fmt(stress_bottom_) + fmt(modulus_) + fmt(dw);
-  for (double e : elong_) out += fmt(e);
-  for (std::size_t k = 0; k < gauges_.size(); ++k) {
+  auto inelastic = [&](std::size_t k) {
     const double modulus = gauge_ee_[k] > 0.0 ? gauge_se_[k] / gauge_ee_[k] : 0.0;
     const double elastic = modulus > 0.0 ? stress_ * cfg_.gauge_length / modulus : 0.0;
-    out += fmt(elong_[k] - elastic);
-  }
+    return elong_[k] - elastic;
+  };
+  // In the order of columns(): full width (elongation, inelastic), then columns.
+  for (std::size_t k = 0; k < width_gauges_; ++k) out += fmt(elong_[k]);
+  for (std::size_t k = 0; k < width_gauges_; ++k) out += fmt(inelastic(k));
+  for (std::size_t k = width_gauges_; k < gauges_.size(); ++k) out += fmt(elong_[k]);
+  for (std::size_t k = width_gauges_; k < gauges_.size(); ++k) out += fmt(inelastic(k));
   return out;
+}
+
+// Records of the running state. The sums are stored as they are (not the
+// moduli), so the continued fit adds to exactly the same numbers.
+void UniaxialMonitor::save_state(Snapshot& snap) const {
+  snap.put("uniaxial_monitor", std::vector<double>{peak_, peak_strain_, fit_se_, fit_ee_, modulus_,
+                                                   elastic_phase_ ? 1.0 : 0.0});
+  snap.put("uniaxial_gauge_se", gauge_se_);
+  snap.put("uniaxial_gauge_ee", gauge_ee_);
+}
+
+void UniaxialMonitor::load_state(const Snapshot& snap, const std::string& file) {
+  for (const char* name : {"uniaxial_monitor", "uniaxial_gauge_se", "uniaxial_gauge_ee"})
+    if (!snap.has(name))
+      throw FileFormatError(file, std::string("checkpoint has no record '") + name +
+                                      "' (the uniaxial monitor's state; written by an older dem-solve?)");
+  const auto& m = snap.f64("uniaxial_monitor", 6);
+  const auto& se = snap.f64("uniaxial_gauge_se", gauges_.size());
+  const auto& ee = snap.f64("uniaxial_gauge_ee", gauges_.size());
+  for (const auto* v : {&m, &se, &ee})
+    for (double x : *v)
+      if (!std::isfinite(x)) throw FileFormatError(file, "checkpoint record of the uniaxial monitor is not finite");
+  peak_ = m[0], peak_strain_ = m[1], fit_se_ = m[2], fit_ee_ = m[3], modulus_ = m[4];
+  elastic_phase_ = m[5] != 0.0;
+  gauge_se_ = se;
+  gauge_ee_ = ee;
 }
 
 } // namespace dem

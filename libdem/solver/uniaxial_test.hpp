@@ -33,9 +33,19 @@
 //             rigid boundary rows make the local strain differ from the
 //             nominal one, so each gauge gets its own modulus);
 //   dw_rows = Δy_top − Δy_bottom: the §5 crack width from the top and bottom
-//             particle rows.
+//             particle rows;
+//   col<c>_gauge_k (and _inelastic): the same gauges restricted to column c
+//             of `gauge_columns` equal columns across the width (particle
+//             centres with x in the column), each with its own initial slope:
+//             an inclined or stepped crack is held column by column by some
+//             gauge even when no full-width gauge holds all of it (the
+//             analysis picks per column the gauge holding its crack segment
+//             and averages over the columns, docs/uniaxial.md).
+// The monitor's running state (peak, initial-slope sums) goes into the
+// checkpoint (save_state/load_state), so a restarted run continues exactly.
 #include "libdem/core/config.hpp"
 #include "libdem/solver/kinematics.hpp"
+#include "libdem/solver/snapshot.hpp"
 
 #include <string>
 #include <vector>
@@ -56,6 +66,9 @@ struct UniaxialConfig {
   double stop_stress_fraction = 0.0;   // stop once |σ| < this × |σ_peak| after the peak, 0: off
   double gauge_length = 0.05;          // l_me, m (paper: 5 cm)
   double gauge_spacing = 0.0;          // m between gauge starts, 0: l_me/4
+  long long gauge_columns = 0;         // columns across the width, 0: round(W/l_me), 1: full width only
+  double platen_friction = 0.0;        // μ of the platen (platen = friction)
+  double platen_stiffness = 1.0e11;    // N/m² × particle diameter: stick stiffness of the platen (friction)
 };
 
 void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c);
@@ -97,8 +110,18 @@ public:
   std::size_t gauge_count() const { return gauges_.size(); }
   double gauge_y0(std::size_t k) const { return gauges_[k].y0; }
   double gauge_elongation(std::size_t k) const { return elong_[k]; }
+  std::size_t column_count() const { return columns_; }
+
+  // The running state (peak, initial-slope sums, elastic phase) as snapshot
+  // records "uniaxial_*" of a checkpoint; load_state restores it exactly and
+  // throws FileFormatError naming `file` if the records are missing or do not
+  // fit this test's gauges.
+  void save_state(Snapshot& snap) const;
+  void load_state(const Snapshot& snap, const std::string& file);
 
 private:
+  // Gauges 0 … G−1 span the width; with C ≥ 2 columns, gauge c·G + k (c = 1 … C)
+  // is gauge k restricted to column c − 1.
   struct Gauge {
     double y0 = 0, y1 = 0;
     std::size_t lower = 0, upper = 0; // indices into bands_
@@ -111,7 +134,9 @@ private:
   std::size_t top_ = 0, bottom_ = 0; // group indices
   std::vector<double> y_ref_;        // initial centre y of every particle
   std::vector<std::vector<std::uint32_t>> bands_;
-  std::vector<Gauge> gauges_;
+  std::vector<Gauge> gauges_;      // full-width gauges, then the column gauges
+  std::size_t width_gauges_ = 0;    // G
+  std::size_t columns_ = 1;         // C (1: no column gauges)
   std::vector<double> elong_;
   double strain_ = 0, stress_ = 0, stress_top_ = 0, stress_bottom_ = 0;
   double peak_ = 0, peak_strain_ = 0;

@@ -1,14 +1,14 @@
 # §4.4.1 tension size series (paper Fig. 6): plates 40 cm wide, 10/20/30/40/64/72 cm
 # high (① … ⑥, 400 … 2880 particles), the §4 interface parameters, strain-driven
-# tension (configs/tests/tension_40x*.yaml of issue 5: strain rate 0.05 1/s, stop at
-# 5 % of the peak). Quick variant: plates 20 cm wide with half the heights
+# tension (configs/tests/tension_40x*.yaml of issue 5: the strain rate and the stop
+# at 10 % of the peak are those of the scene configs). Quick variant: plates 20 cm wide with half the heights
 # (100 … 720 particles), half the gauge length, 4 × the strain rate and a shorter run.
 study: tension_size
 title: "§4.4.1 Tension size series, plates ①–⑥ (Fig. 6a, 6b)"
 report: tension_size
 defaults:
   quick:
-    solve: {uniaxial.gauge_length: 0.025, uniaxial.strain_rate: 0.2, time.end: 0.01}
+    solve: {uniaxial.gauge_length: 0.025, uniaxial.strain_rate: 0.2, uniaxial.ramp_time: 1.0e-3, time.end: 0.01}
 post:
   vtk.every: 2
   figures.hordijk: false

@@ -103,6 +103,24 @@ class Run:
                 sign = -1.0 if self.compression else 1.0
                 self.dw, self.dw_stress = c["dw"], [sign * v for v in c["stress"]]
                 self.dw_source = "dem-post extensometer gauge (curves.gauge: auto)"
+        # Column gauges (uniaxial.gauge_columns, issue 5): per column across the width the gauge
+        # that opens most by the end holds that column's crack segment; Δw is the mean over the
+        # columns of those gauges' inelastic elongations, so an inclined crack is measured whole.
+        cols = []
+        c = 0
+        while "col%d_gauge_0_inelastic" % c in h:
+            k, best, pick = 0, -1e300, 0
+            while "col%d_gauge_%d_inelastic" % (c, k) in h:
+                final = h["col%d_gauge_%d_inelastic" % (c, k)][-1]
+                if final > best:
+                    best, pick = final, k
+                k += 1
+            cols.append(h["col%d_gauge_%d_inelastic" % (c, pick)])
+            c += 1
+        if cols and not self.compression:
+            self.dw = [sum(v) / len(v) for v in zip(*cols)]
+            self.dw_stress = self.stress
+            self.dw_source = "column gauges (%d columns across the width, each the gauge holding its crack)" % len(cols)
         self.dw_ipeak = max(range(len(self.dw_stress)), key=lambda i: self.dw_stress[i])
         self.peak = self.stress[self.ipeak]
         self.peak_strain = self.strain[self.ipeak]

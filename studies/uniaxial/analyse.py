@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Acceptance numbers of the uniaxial study (docs/uniaxial.md, paper §4.4).
 
-Usage: analyse.py OUT_DIR   (the run directories written by run_study.sh)
+Usage: analyse.py OUT_DIR   (the run directories written by run_study.sh: OUT_DIR/tension_40x72, ...;
+                             or the studies Makefile's tree, e.g. out/studies/full, whose
+                             tension_size/runs/h72/run, compression_platens/runs/<platen>/run are the
+                             same runs; the rate checks and the friction platen exist only in the first)
 
 Prints, per tension plate: peak stress, rate check, post-peak slope, energy
 balance, crack band; then the stress-Δw coincidence, the Hordijk comparison and
@@ -10,11 +13,27 @@ for studies/uniaxial figures written next to the runs)."""
 import csv
 import math
 import os
+import re
 import struct
 import sys
 
 HEIGHTS = [10, 20, 30, 40, 64, 72]
 G_FN = 59.4  # N/m, §4
+# A gauge holds a crack once its inelastic elongation exceeds a quarter of the interface's plastic
+# range 2 G_f,n / σ_n^max = 99 µm: well above the distributed pre-peak level (5–10 µm) of the
+# gauges without a crack.
+CRACK_THRESHOLD = 0.25 * 2 * G_FN / 1.2e6
+
+
+def run_dir(out, name):
+    """Run directory of `name` (run_study.sh's names) under `out`, in either layout."""
+    m = re.match(r'tension_40x(\d+)$', name)
+    if m and os.path.isdir(os.path.join(out, 'tension_size', 'runs')):
+        return os.path.join(out, 'tension_size', 'runs', 'h' + m.group(1), 'run')
+    m = re.match(r'compression_40x40_(\w+)$', name)
+    if m and os.path.isdir(os.path.join(out, 'compression_platens', 'runs')):
+        return os.path.join(out, 'compression_platens', 'runs', m.group(1), 'run')
+    return os.path.join(out, name)
 
 
 def history(path):
@@ -80,13 +99,76 @@ def crack_width(h):
     return gauge, h['gauge_%d_inelastic' % gauge]
 
 
+def crack_width_columns(h):
+    """Δw across the width: per column c the gauge k whose inelastic elongation is largest at the
+    end (the one holding that column's crack segment), Δw = the mean over the columns of those
+    gauges' inelastic elongations (as a laboratory with extensometers at several positions across
+    the width and along the height would take it). Returns (chosen gauge per column, Δw), or
+    (None, None) if the run has no column gauges."""
+    chosen, cols = [], []
+    c = 0
+    while 'col%d_gauge_0' % c in h:
+        k, best, g = 0, -1e30, 0
+        while 'col%d_gauge_%d' % (c, k) in h:
+            v = h['col%d_gauge_%d_inelastic' % (c, k)][-1]
+            if v > best:
+                best, g = v, k
+            k += 1
+        chosen.append(g)
+        cols.append(h['col%d_gauge_%d_inelastic' % (c, g)])
+        c += 1
+    if not cols:
+        return None, None
+    return chosen, [sum(v) / len(v) for v in zip(*cols)]
+
+
+def crack_width_columns_all(h, threshold, gauge_overlap=4):
+    """Variant of crack_width_columns for columns crossed by more than one crack (two partial
+    cracks from opposite sides that overlap across part of the width): per column, every
+    distinct crack is taken, i.e. greedily the gauge with the largest final inelastic elongation,
+    then the largest among the gauges not overlapping it (gauges k and k' overlap when
+    |k − k'| < gauge_overlap = l_me / spacing), … as long as its final inelastic elongation
+    exceeds `threshold` (m); the column's Δw is the sum over its cracks, Δw the mean over the
+    columns. Returns (gauges per column, Δw) or (None, None)."""
+    chosen, cols = [], []
+    c = 0
+    while 'col%d_gauge_0' % c in h:
+        finals = []
+        while 'col%d_gauge_%d' % (c, len(finals)) in h:
+            finals.append(h['col%d_gauge_%d_inelastic' % (c, len(finals))][-1])
+        picked = []
+        for k in sorted(range(len(finals)), key=lambda k: -finals[k]):
+            if picked and finals[k] <= threshold:
+                break
+            if all(abs(k - q) >= gauge_overlap for q in picked):
+                picked.append(k)
+        chosen.append(sorted(picked))
+        series = [h['col%d_gauge_%d_inelastic' % (c, k)] for k in picked]
+        cols.append([sum(v) for v in zip(*series)])
+        c += 1
+    if not cols:
+        return None, None
+    return chosen, [sum(v) / len(v) for v in zip(*cols)]
+
+
+def max_difference(curves, grid, scale):
+    """Largest spread (max − min) of the stress at equal Δw over `grid`, in units of `scale`;
+    each curve is (w, s) from its peak on; only points where at least two curves exist count."""
+    worst, at = 0.0, None
+    for wq in grid:
+        vals = [y for y in (interp(w, s, wq) for w, s in curves) if y is not None]
+        if len(vals) >= 2 and (max(vals) - min(vals)) / scale > worst:
+            worst, at = (max(vals) - min(vals)) / scale, wq
+    return worst, at
+
+
 def main(out):
     summary = {}
     print('## Tension')
     print('plate | peak [MPa] | strain@peak | half-rate peak [MPa] | diff [%] | post-peak slope [GPa] | '
           'max |err|/W | broken | crack band y-spread [cm] | status')
     for hgt in HEIGHTS:
-        d = os.path.join(out, 'tension_40x%d' % hgt)
+        d = run_dir(out, 'tension_40x%d' % hgt)
         if not os.path.exists(d + '/status.txt'):
             print('40x%d: missing or still running' % hgt)
             continue
@@ -94,10 +176,10 @@ def main(out):
         s, e = h['stress'], h['strain']
         ip = max(range(len(s)), key=lambda i: s[i])
         peak = s[ip]
-        half = None
-        dh = d + '_half_rate/history.csv'
-        if os.path.exists(d + '_half_rate/status.txt'):
-            half = max(history(dh)['stress'])
+        half = None  # the rate check: the same plate at half the scene's strain rate
+        dq = run_dir(out, 'tension_40x%d_rate_quarter' % hgt)
+        if os.path.exists(dq + '/status.txt'):
+            half = max(history(dq + '/history.csv')['stress'])
         # Post-peak secant slope between 0.8 and 0.4 of the peak on the descending branch.
         post_e, post_s = e[ip:], s[ip:]
         e8, e4 = interp(post_s, post_e, 0.8 * peak), interp(post_s, post_e, 0.4 * peak)
@@ -115,7 +197,9 @@ def main(out):
             hgt, peak / 1e6, e[ip], '%.4f' % (half / 1e6) if half else '-',
             '%.3f' % (100 * (half - peak) / peak) if half else '-', slope / 1e9, err, len(pts), spread, status))
         g, wi = crack_width(h)
-        summary[hgt] = dict(peak=peak, ip=ip, s=s, w=wi, gauge=g)
+        cg, wc_ = crack_width_columns(h)
+        ca, wa = crack_width_columns_all(h, CRACK_THRESHOLD)
+        summary[hgt] = dict(peak=peak, ip=ip, s=s, w=wi, gauge=g, wcol=wc_, cgauges=cg, wall=wa, agauges=ca)
     if summary:
         peaks = [v['peak'] for v in summary.values()]
         mean = sum(peaks) / len(peaks)
@@ -123,34 +207,46 @@ def main(out):
             mean / 1e6, 100 * (min(peaks) - mean) / mean, 100 * (max(peaks) - mean) / mean))
         # Stress-Δw coincidence on the post-peak branch.
         print('\n## Stress–Δw (post-peak, gauge with the crack, inelastic elongation)')
-        grid = [k * 5e-6 for k in range(1, 41)]
-        for label, keep in (('all plates', lambda hh: True), ('plates >= 20 cm', lambda hh: hh >= 20)):
-          worst = 0.0
-          for wq in grid:
-            vals = []
-            for hh, v in summary.items():
-                if not keep(hh):
-                    continue
-                ww, ss = v['w'][v['ip']:], v['s'][v['ip']:]
-                y = interp(ww, ss, wq)
-                if y is not None:
-                    vals.append(y)
-            if len(vals) >= 2:
-                worst = max(worst, (max(vals) - min(vals)) / mean)
-          print('%s: max difference of sigma at equal dw (5 ... 200 um): %.3f sigma_peak' % (label, worst))
-        print('\n## Normalised tension vs Hordijk (w_c = 5.136 G_F/f_t, G_F = %.1f N/m, f_t = peak)' % G_FN)
+        grid = [k * 1e-6 for k in range(5, 201)]
+        sets = (('all plates', lambda hh: True), ('plates >= 20 cm', lambda hh: hh >= 20),
+                ('plates <= 64 cm', lambda hh: hh <= 64), ('without 40x30', lambda hh: hh != 30))
+        print('(Δw range 5 … 200 µm in 1 µm steps, from each plate\'s peak on; differences in units of the mean peak)')
+        print('measure | ' + ' | '.join(l for l, _ in sets))
+        measures = [('one full-width gauge (the widest at the end)', 'w'),
+                    ('column gauges: per column the gauge with its crack, mean over the columns', 'wcol'),
+                    ('column gauges, every crack of a column (> %.0f µm) summed' % (CRACK_THRESHOLD * 1e6), 'wall')]
+        for name, key in measures:
+            cells = []
+            for label, keep in sets:
+                curves = [(v[key][v['ip']:], v['s'][v['ip']:]) for hh, v in summary.items()
+                          if keep(hh) and v[key] is not None]
+                worst, at = max_difference(curves, grid, mean)
+                cells.append('%.3f (at %s µm)' % (worst, '%.0f' % (at * 1e6) if at else '-'))
+            print('%s | %s' % (name, ' | '.join(cells)))
+        for hh, v in summary.items():
+            if v['cgauges'] is not None:
+                print('40x%d: column gauges chosen %s (full-width gauge %d); every crack: %s' % (
+                    hh, v['cgauges'], v['gauge'], v['agauges']))
+        # The same on the range each plate's curve covers in common.
+        ends = [max(v['wcol'][v['ip']:]) for v in summary.values() if v['wcol'] is not None]
+        if ends:
+            print('Δw reached by every plate: %.0f µm' % (min(ends) * 1e6))
+        rate_check(out, summary, grid)
+        print('\n## Normalised tension vs Hordijk (w_c = 5.136 G_F/f_t, G_F = %.1f N/m, f_t = peak; '
+              'w: column gauges)' % G_FN)
         print('plate | ' + ' | '.join('w/w_c=%.2f' % r for r in (0.05, 0.1, 0.2, 0.5)))
         for hgt, v in summary.items():
             wc = 5.136 * G_FN / v['peak']
-            ww, ss = v['w'][v['ip']:], v['s'][v['ip']:]
+            wv = v['wcol'] if v['wcol'] is not None else v['w']
+            ww, ss = wv[v['ip']:], v['s'][v['ip']:]
             cells = []
             for r in (0.05, 0.1, 0.2, 0.5):
                 y = interp(ww, ss, r * wc)
                 cells.append('%.3f (H %.3f)' % (y / v['peak'], hordijk(r)) if y is not None else '-')
             print('40x%d | %s' % (hgt, ' | '.join(cells)))
     print('\n## Compression')
-    for p in ('unrestricted', 'restricted'):
-        d = os.path.join(out, 'compression_40x40_%s' % p)
+    for p in ('unrestricted', 'friction', 'restricted'):
+        d = run_dir(out, 'compression_40x40_%s' % p)
         if not os.path.exists(d + '/status.txt'):
             print(p, 'missing or still running')
             continue
@@ -170,6 +266,30 @@ def main(out):
                   open(d + '/status.txt').read().split(' at step')[0]))
 
 
+def rate_check(out, summary, grid):
+    """Post-peak rate dependence: the stress–Δw curve (column gauges) of a plate run at half the
+    scene's strain rate (0.0125 1/s, run dir tension_40x<h>_rate_quarter) against the scene's
+    (0.025 1/s), and the peak."""
+    print('\n## Rate check (half the scene rate; stress–Δw with column gauges, same Δw range)')
+    print('plate | rate [1/s] | peak [MPa] | peak change [%] | max |Δσ| at equal Δw vs 0.025 1/s [σ_peak] | at [µm]')
+    for hgt in HEIGHTS:
+        if hgt not in summary or summary[hgt]['wcol'] is None:
+            continue
+        base = summary[hgt]
+        for name, rate in (('rate_quarter', 0.0125),):
+            d = run_dir(out, 'tension_40x%d_%s' % (hgt, name))
+            if not os.path.exists(d + '/status.txt'):
+                continue
+            h = history(d + '/history.csv')
+            s = h['stress']
+            ip = max(range(len(s)), key=lambda i: s[i])
+            _, w = crack_width_columns(h)
+            worst, at = max_difference([(base['wcol'][base['ip']:], base['s'][base['ip']:]), (w[ip:], s[ip:])],
+                                       grid, base['peak'])
+            print('40x%d | %g | %.4f | %+.2f | %.3f | %s' % (hgt, rate, s[ip] / 1e6, 100 * (s[ip] - base['peak']) /
+                                                           base['peak'], worst, '%.0f' % (at * 1e6) if at else '-'))
+
+
 if __name__ == '__main__':
     main(sys.argv[1] if len(sys.argv) > 1 else 'out/uniaxial')
 
@@ -187,21 +307,35 @@ def figures(out):
     fig1, ax1 = plt.subplots(figsize=(6, 4.2))
     fig2, ax2 = plt.subplots(figsize=(6, 4.2))
     for hgt in HEIGHTS:
-        d = os.path.join(out, 'tension_40x%d' % hgt)
+        d = run_dir(out, 'tension_40x%d' % hgt)
         if not os.path.exists(d + '/status.txt'):
             continue
         h = history(d + '/history.csv')
         s = h['stress']
         ip = max(range(len(s)), key=lambda i: s[i])
         ax1.plot(h['strain'], [v / 1e6 for v in s], label='40x%d' % hgt)
-        _, w = crack_width(h)
+        _, w = crack_width_columns(h)
+        if w is None:
+            _, w = crack_width(h)
         wc = 5.136 * G_FN / s[ip]
         ax2.plot([x / wc for x in w[ip:]], [v / s[ip] for v in s[ip:]], label='40x%d' % hgt)
     r = [k / 200 for k in range(201)]
     ax2.plot(r, [hordijk(x) for x in r], 'k--', label='Hordijk')
     ax1.set_xlabel('strain [1]'); ax1.set_ylabel('stress [MPa]'); ax1.legend(); ax1.grid(alpha=0.3)
-    ax2.set_xlabel('w / w_c [1] (w: inelastic gauge elongation)'); ax2.set_ylabel('stress / peak [1]')
+    ax2.set_xlabel('w / w_c [1] (w: inelastic elongation, column gauges)'); ax2.set_ylabel('stress / peak [1]')
     ax2.set_xlim(0, 1); ax2.legend(); ax2.grid(alpha=0.3)
+    fig3, ax3 = plt.subplots(figsize=(6, 4.2))
+    for hgt in HEIGHTS:
+        d = run_dir(out, 'tension_40x%d' % hgt)
+        if not os.path.exists(d + '/status.txt'):
+            continue
+        h = history(d + '/history.csv')
+        _, w = crack_width_columns(h)
+        if w is not None:
+            ax3.plot([x * 1e6 for x in w], [v / 1e6 for v in h['stress']], label='40x%d' % hgt)
+    ax3.set_xlabel('Δw [µm] (column gauges, inelastic)'); ax3.set_ylabel('stress [MPa]')
+    ax3.set_xlim(0, 250); ax3.legend(); ax3.grid(alpha=0.3)
+    fig3.savefig(os.path.join(out, 'figures', 'tension_stress_dw.png'), dpi=130)
     fig1.savefig(os.path.join(out, 'figures', 'tension_stress_strain.png'), dpi=130)
     fig2.savefig(os.path.join(out, 'figures', 'tension_softening_vs_hordijk.png'), dpi=130)
     print('figures in', os.path.join(out, 'figures'))

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
         throw dem::Error(dem::ExitCode::usage,
                          "--restart RUN_DIR takes the run's own config: no --config, --set or --force");
       dem::load_restart_config(schema, run_dir);
-      dem::validate_scene_config(schema, cfg);
+      dem::validate_scene_config(schema, cfg, /*resolved=*/true);
       return dem::run_scene(cfg, schema, false, "dem-solve", run_dir);
     }
     schema.load_file(cl.config_file, cl.overrides);
