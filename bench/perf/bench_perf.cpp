@@ -13,7 +13,8 @@
 //   bench_perf scaling [MAX_SIDE]   # bonded jittered-quad lattices, 32² … MAX_SIDE² particles
 //                                   # (default 316: 1e3 … 1e5): µs per step per particle
 //   BENCH_PERF_SNAPSHOT=run/snapshots/step_0000100000.dsnap bench_perf CONFIG ...
-//                                   # profile from a saved state (e.g. after the peak)
+//                                   # profile from a saved state (e.g. after the peak; a Gear
+//                                   # snapshot is accepted by a Verlet config: first 3 derivatives)
 //   BENCH_PERF_CPU=1 bench_perf CONFIG 1 ...
 //                                   # stages timed in the thread's CPU time, not wall
 //                                   # time (one thread on a loaded machine)
@@ -141,8 +142,15 @@ int main(int argc, char** argv) {
     schema.load_file(file, overrides);
     validate_scene_config(schema, cfg);
     std::unique_ptr<Solver> s = make_scene_solver(cfg, schema, nullptr);
-    if (const char* snap = std::getenv("BENCH_PERF_SNAPSHOT"))
-      s->load_state(Snapshot::decode(read_file(snap), snap));
+    if (const char* snap = std::getenv("BENCH_PERF_SNAPSHOT")) {
+      Snapshot state = Snapshot::decode(read_file(snap), snap);
+      // A Gear snapshot profiled with the Verlet path: derivatives 0–2 are the
+      // physical position, velocity and acceleration whatever the scheme
+      // (integrator.hpp), so they are a valid Verlet state (benchmark only; a
+      // run refuses the mismatch).
+      if (cfg.integrator == "verlet" && state.text("integrator") != "verlet") state.put_text("integrator", "verlet");
+      s->load_state(state);
+    }
     const char* cpu_env = std::getenv("BENCH_PERF_CPU");
     const bool cpu_clock = cpu_env && std::string(cpu_env) == "1";
     s->set_profile_cpu_time(cpu_clock);

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Runs the stage profiles of bench_perf on the 75 × 75 cm² compression sample
 # (before the peak, and from a snapshot past the peak: step 40,000, 117 contacts) with 1 and
-# 2 threads and both OpenMP wait policies; writes bench/perf/results.csv.
+# 2 threads and both OpenMP wait policies, for the gear6 and the verlet copy of the scene;
+# writes bench/perf/results_threads.csv (results.csv keeps the dated before/after rows).
 #   bench/perf/run_bench.sh [BUILD_DIR] [SNAPSHOT]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$root/build/perf}
 snap=${2:-$root/out/perf/compression_full/snapshots/step_0000040000.dsnap}
 bench=$build/bench/perf/bench_perf
-cfg=bench/perf/compression_75x75.yaml
-out=$root/bench/perf/results.csv
+# Both integrator paths (the scene with gear6, and its copy with verlet; the scene column tells them apart).
+cfgs="bench/perf/compression_75x75.yaml bench/perf/compression_75x75_verlet.yaml"
+out=$root/bench/perf/results_threads.csv
 tmp=$(mktemp)
 cd "$root"
 {
@@ -17,6 +19,7 @@ cd "$root"
   echo "# machine: $(scripts/machine-info.sh)"
   echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg); $(date -u +%Y-%m-%dT%H:%MZ)"
   echo "state,wait_policy,scene,particles,bonds,threads,steps,stage,value"
+  for cfg in $cfgs; do
   for state in start yielding; do
     for policy in passive active; do
       for threads in 1 2; do
@@ -29,6 +32,7 @@ cd "$root"
         fi
       done
     done
+  done
   done
   echo "# load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 } > "$tmp"

@@ -92,8 +92,28 @@ void over_dofs(std::size_t n, Kernel kernel) {
   }
 }
 
+// The loops below are compiled twice: for the baseline x86-64 target (SSE2,
+// two doubles per instruction) and for AVX2 (four), chosen at run time. The
+// Gear 6 predictor is arithmetic-bound at SSE2 width (30 multiplications and
+// additions per dof; ≈ 50 µs per step for 16.5k dofs on one core), so the
+// wider vectors roughly halve it. Only the vector width differs: each lane
+// does the same IEEE operations in the same order (no FMA: the "avx2" target
+// does not enable it, so GCC cannot contract a·b + c), so the bits are the
+// same on either path and on any machine.
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define DEM_GEAR_AVX2 1
+bool cpu_has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2") != 0;
+  return yes;
+}
+#define DEM_INLINE [[gnu::always_inline]] inline
+#else
+#define DEM_GEAR_AVX2 0
+#define DEM_INLINE inline
+#endif
+
 template <int K>
-void gear_predict_range(const DofArrays& s, const double* f, std::size_t lo, std::size_t hi) {
+DEM_INLINE void gear_predict_range(const DofArrays& s, const double* f, std::size_t lo, std::size_t hi) {
   // Separate restrict pointers (not an array of them): GCC then vectorises
   // the loop over dofs. Unused derivatives (K < 6) point at d0 and are never
   // touched (the `if constexpr` branches vanish).
@@ -124,15 +144,7 @@ void gear_predict_range(const DofArrays& s, const double* f, std::size_t lo, std
 }
 
 template <int K>
-void gear_predict_fused(const DofArrays& s, double dt) {
-  // f[j] = Δt^j / j!, as the product (Δt/1)(Δt/2)…(Δt/j).
-  double f[6] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  for (int j = 1; j < K; ++j) f[j] = f[j - 1] * (dt / j);
-  over_dofs(s.dofs, [&](std::size_t lo, std::size_t hi) { gear_predict_range<K>(s, f, lo, hi); });
-}
-
-template <int K>
-void gear_correct_range(const DofArrays& s, const double* __restrict accel, const std::array<double, 6>& g,
+DEM_INLINE void gear_correct_range(const DofArrays& s, const double* __restrict accel, const std::array<double, 6>& g,
                         std::size_t lo, std::size_t hi) {
   double* __restrict d0 = s.d[0];
   double* __restrict d1 = s.d[1];
@@ -149,9 +161,52 @@ void gear_correct_range(const DofArrays& s, const double* __restrict accel, cons
   }
 }
 
+// The two instruction-set variants of each pass (the always-inline loops
+// above are vectorised in the context of these callers).
+template <int K>
+void gear_predict_sse2(const DofArrays& s, const double* f, std::size_t lo, std::size_t hi) {
+  gear_predict_range<K>(s, f, lo, hi);
+}
+template <int K>
+void gear_correct_sse2(const DofArrays& s, const double* accel, const std::array<double, 6>& g, std::size_t lo,
+                       std::size_t hi) {
+  gear_correct_range<K>(s, accel, g, lo, hi);
+}
+#if DEM_GEAR_AVX2
+template <int K>
+[[gnu::target("avx2")]] void gear_predict_avx2(const DofArrays& s, const double* f, std::size_t lo, std::size_t hi) {
+  gear_predict_range<K>(s, f, lo, hi);
+}
+template <int K>
+[[gnu::target("avx2")]] void gear_correct_avx2(const DofArrays& s, const double* accel, const std::array<double, 6>& g,
+                                               std::size_t lo, std::size_t hi) {
+  gear_correct_range<K>(s, accel, g, lo, hi);
+}
+#endif
+
+template <int K>
+void gear_predict_fused(const DofArrays& s, double dt) {
+  // f[j] = Δt^j / j!, as the product (Δt/1)(Δt/2)…(Δt/j).
+  double f[6] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int j = 1; j < K; ++j) f[j] = f[j - 1] * (dt / j);
+#if DEM_GEAR_AVX2
+  if (cpu_has_avx2()) {
+    over_dofs(s.dofs, [&](std::size_t lo, std::size_t hi) { gear_predict_avx2<K>(s, f, lo, hi); });
+    return;
+  }
+#endif
+  over_dofs(s.dofs, [&](std::size_t lo, std::size_t hi) { gear_predict_sse2<K>(s, f, lo, hi); });
+}
+
 template <int K>
 void gear_correct_fused(const DofArrays& s, const double* accel, const std::array<double, 6>& g) {
-  over_dofs(s.dofs, [&](std::size_t lo, std::size_t hi) { gear_correct_range<K>(s, accel, g, lo, hi); });
+#if DEM_GEAR_AVX2
+  if (cpu_has_avx2()) {
+    over_dofs(s.dofs, [&](std::size_t lo, std::size_t hi) { gear_correct_avx2<K>(s, accel, g, lo, hi); });
+    return;
+  }
+#endif
+  over_dofs(s.dofs, [&](std::size_t lo, std::size_t hi) { gear_correct_sse2<K>(s, accel, g, lo, hi); });
 }
 
 } // namespace

@@ -465,7 +465,13 @@ void Solver::gather_forces(double t) {
   double* fm = fy + n_;
   double* acc = accel_.data();
   const std::size_t n = n_;
-  const auto scatter = [&](std::size_t lo, std::size_t hi) {
+  // Captured by value: the array pointers are then the closure's own copies,
+  // which GCC keeps in registers; captured by reference they were reloaded
+  // after every store of a force (≈ 10 µs of the 60 at the start of the §5
+  // sample). Keeping a master's sums in registers over its run of bonds was
+  // also tried: 6 µs faster before the peak, 20–25 µs slower after it (a
+  // mispredicted branch per run while the loads miss the cache): not kept.
+  const auto scatter = [=, this](std::size_t lo, std::size_t hi) {
     const std::size_t len = hi - lo; // q is owned if q − lo < len (unsigned)
     for (std::size_t i = lo; i < hi; ++i) fx[i] = 0.0, fy[i] = 0.0, fm[i] = 0.0;
     for (const std::uint32_t c : near_pairs_) { // only near pairs can touch, ascending

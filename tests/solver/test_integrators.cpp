@@ -11,7 +11,11 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
 
 using namespace dem;
 
@@ -158,4 +162,74 @@ TEST_CASE("an unstable run stops with step, particle and dt/dt_crit", "[solver][
   CHECK(r.message.find("step ") != std::string::npos);
   CHECK(r.message.find("particle") != std::string::npos);
   CHECK(r.message.find("dt/dt_crit = 1.5") != std::string::npos); // Verlet: Δt_crit = 2/ω
+}
+
+// The passes of gear.cpp and verlet.cpp run with SSE2 or AVX2 vectors
+// (chosen at run time) and in parallel blocks above 65,536 dofs; each dof
+// must still get exactly the textbook operations in the textbook order. The
+// reference loops below are plain scalar code in this test's own (baseline)
+// compilation; the comparison is bitwise. 16,389 dofs (a remainder for any
+// vector width, serial) and 70,001 (the parallel path).
+TEST_CASE("integrator passes give the bits of the textbook loops on any vector width", "[solver][integrator]") {
+  for (const std::size_t n : {std::size_t{16389}, std::size_t{70001}}) {
+    std::uint64_t state = 0x9e3779b97f4a7c15ULL ^ n;
+    const auto uniform = [&state] { // xorshift64*, in [−1, 1)
+      state ^= state >> 12, state ^= state << 25, state ^= state >> 27;
+      return static_cast<double>((state * 2685821657736338717ULL) >> 11) * 0x1.0p-52 - 1.0;
+    };
+    const double dt = 5.0e-7;
+    std::vector<double> accel(n);
+    for (double& a : accel) a = 1e3 * uniform();
+    for (const int values : {3, 4, 5, 6}) { // 3: velocity Verlet
+      std::vector<std::vector<double>> d(6, std::vector<double>(n)), ref;
+      for (int k = 0; k < values; ++k)
+        for (double& v : d[static_cast<std::size_t>(k)]) v = std::pow(1e3, k) * uniform();
+      ref = d;
+      DofArrays s;
+      s.dofs = n;
+      for (std::size_t k = 0; k < 6; ++k) s.d[k] = d[k].data();
+      if (values == 3) {
+        verlet_predict(s, dt);
+        verlet_correct(s, accel.data(), dt);
+        const double h = 0.5 * dt, h2 = 0.5 * dt * dt;
+        for (std::size_t i = 0; i < n; ++i) {
+          ref[0][i] += dt * ref[1][i] + h2 * ref[2][i];
+          ref[1][i] += h * ref[2][i];
+          ref[1][i] += h * accel[i];
+          ref[2][i] = accel[i];
+        }
+      } else {
+        gear_predict(s, values, dt);
+        gear_correct(s, values, accel.data(), dt);
+        // Predictor: d_k ← d_k + Σ_{m>k} Δt^{m−k}/(m−k)!·d_m, summed left to right.
+        double f[6] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+        for (int j = 1; j < values; ++j) f[j] = f[j - 1] * (dt / j);
+        const auto K = static_cast<std::size_t>(values);
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::size_t k = 0; k + 1 < K; ++k) {
+            double r = ref[k][i];
+            for (std::size_t m = k + 1; m < K; ++m) r += f[m - k] * ref[m][i];
+            ref[k][i] = r;
+          }
+        // Corrector: d_k ← d_k + c_k·(Δt²/2)·k!/Δt^k·(a − d_2).
+        const std::array<double, 6> c = gear_coefficients(values);
+        double g[6] = {};
+        for (std::size_t k = 0; k < K; ++k) {
+          double fact = 1.0;
+          for (std::size_t q = 2; q <= k; ++q) fact *= static_cast<double>(q);
+          g[k] = c[k] * 0.5 * fact * std::pow(dt, 2 - static_cast<int>(k));
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+          const double da = accel[i] - ref[2][i];
+          for (std::size_t k = 0; k < K; ++k) ref[k][i] += g[k] * da;
+        }
+      }
+      INFO("values " << values << ", dofs " << n);
+      for (int k = 0; k < values; ++k) {
+        const auto& a = d[static_cast<std::size_t>(k)];
+        const auto& b = ref[static_cast<std::size_t>(k)];
+        CHECK(std::memcmp(a.data(), b.data(), n * sizeof(double)) == 0);
+      }
+    }
+  }
 }
