@@ -186,6 +186,11 @@ InterfaceBondModel::InterfaceBondModel(const ParticleMesh& mesh, const BondConfi
   const auto misalign = reinterpret_cast<std::uintptr_t>(history_.data()) % 64;
   history_offset_ = misalign == 0 ? 0 : (64 - misalign) / sizeof(double);
   frame_.assign(particle_count_, ParticleFrame{});
+  // Everything the fingerprint covers is set above and never changes after
+  // construction, so it is hashed once here (each save_state used to re-hash
+  // 1.5 MB of BondHot plus every law: 2 % of a real run, which saves the
+  // last good state at every history row).
+  setup_fingerprint_ = compute_setup_fingerprint();
 }
 
 // ---------------------------------------------------------------- step
@@ -970,7 +975,7 @@ struct Reader {
 };
 } // namespace
 
-std::uint64_t InterfaceBondModel::setup_fingerprint() const {
+std::uint64_t InterfaceBondModel::compute_setup_fingerprint() const {
   static_assert(sizeof(BondHot) == 96, "BondHot must have no padding (it is hashed as bytes)");
   std::uint64_t h = fnv1a(hot_.data(), hot_.size() * sizeof(BondHot));
   for (std::size_t b = 0; b < size(); ++b) {

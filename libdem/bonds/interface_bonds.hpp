@@ -185,7 +185,11 @@ private:
   double bond_elastic_energy(std::size_t b) const;
   void recompute_elastic_total(); // block and total sums from the per-bond state
   BondForce resultant(const EdgeKinematics& e, double f_t, double f_p, double couple) const;
-  std::uint64_t setup_fingerprint() const;
+  // Hash of the set-up (geometry, laws, n_ip), computed once by the
+  // constructor; a checkpoint of another set-up is refused with it.
+  std::uint64_t setup_fingerprint() const { return setup_fingerprint_; }
+  std::uint64_t compute_setup_fingerprint() const;
+  std::uint64_t setup_fingerprint_ = 0;
 
   std::size_t n_ip_ = 1;
   bool closed_form_ = true;
