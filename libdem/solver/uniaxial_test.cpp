@@ -136,9 +136,31 @@ UniaxialMonitor::UniaxialMonitor(const UniaxialConfig& c, const Solver& s, const
                                              " m less a particle diameter)");
   const double spacing = c.gauge_spacing > 0.0 ? c.gauge_spacing : 0.25 * l;
   // Columns across the width: by default about as wide as the gauge is long
-  // (a laboratory's gauges at a series of positions across the width).
-  columns_ = c.gauge_columns > 0 ? static_cast<std::size_t>(c.gauge_columns)
-                                 : static_cast<std::size_t>(std::max(1.0, std::round(box_.width() / l)));
+  // (a laboratory's gauges at a series of positions across the width). The
+  // default count is lowered, down to a single full-width set, until every
+  // gauge end has particles (coarse meshes with short gauges); a count given
+  // in the config is kept, and an empty gauge end is an error.
+  const bool auto_columns = c.gauge_columns <= 0;
+  std::size_t columns = auto_columns ? static_cast<std::size_t>(std::max(1.0, std::round(box_.width() / l)))
+                                     : static_cast<std::size_t>(c.gauge_columns);
+  for (;; --columns) {
+    const std::string empty = place_gauges(columns, lo, hi, l, spacing, half_band, pos, n);
+    if (empty.empty()) break;
+    if (!auto_columns || columns <= 1)
+      schema.fail(columns_ >= 2 && empty.find("column") != std::string::npos ? "uniaxial.gauge_columns"
+                                                                              : "uniaxial.gauge_length",
+                  empty);
+  }
+  elong_.assign(gauges_.size(), 0.0);
+  gauge_se_.assign(gauges_.size(), 0.0);
+  gauge_ee_.assign(gauges_.size(), 0.0);
+}
+
+std::string UniaxialMonitor::place_gauges(std::size_t columns, double lo, double hi, double l, double spacing,
+                                          double half_band, std::span<const double> pos, std::size_t n) {
+  columns_ = columns;
+  bands_.clear();
+  gauges_.clear();
   const double column_width = box_.width() / static_cast<double>(columns_);
   // Band (y, column) holds the particles whose initial centre lies within
   // half a band of the line y (and in the column; column 0: the whole
@@ -177,14 +199,11 @@ UniaxialMonitor::UniaxialMonitor(const UniaxialConfig& c, const Solver& s, const
       const double y0 = starts[k];
       Gauge g{y0, y0 + l, band_of(y0, column), band_of(y0 + l, column)};
       if (bands_[g.lower].empty() || bands_[g.upper].empty())
-        schema.fail(column == 0 ? "uniaxial.gauge_length" : "uniaxial.gauge_columns",
-                    "gauge " + std::to_string(k) + (column == 0 ? "" : " of column " + std::to_string(column - 1)) +
-                        " ends where there are no particles" + (column == 0 ? "" : " (fewer, wider columns)"));
+        return "gauge " + std::to_string(k) + (column == 0 ? "" : " of column " + std::to_string(column - 1)) +
+               " ends where there are no particles" + (column == 0 ? "" : " (fewer, wider columns)");
       gauges_.push_back(g);
     }
-  elong_.assign(gauges_.size(), 0.0);
-  gauge_se_.assign(gauges_.size(), 0.0);
-  gauge_ee_.assign(gauges_.size(), 0.0);
+  return {};
 }
 
 double UniaxialMonitor::band_mean_dy(std::size_t b, const Solver& s) const {

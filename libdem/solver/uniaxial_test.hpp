@@ -47,6 +47,7 @@
 #include "libdem/solver/kinematics.hpp"
 #include "libdem/solver/snapshot.hpp"
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,10 @@ private:
     std::size_t lower = 0, upper = 0; // indices into bands_
   };
   double band_mean_dy(std::size_t b, const Solver& s) const;
+  // Builds the bands and gauges for `columns` columns (1: full width only);
+  // returns "" or what is wrong (a gauge end without particles).
+  std::string place_gauges(std::size_t columns, double lo, double hi, double l, double spacing, double half_band,
+                           std::span<const double> pos, std::size_t n);
 
   UniaxialConfig cfg_;
   double sign_ = 1.0; // +1 tension, −1 compression
