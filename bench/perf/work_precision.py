@@ -5,6 +5,8 @@ accuracy for time and writes, per run, the CPU time and the errors against a
 reference run (small Δt, Gear 6) in peak stress, strain at peak, the whole
 stress-strain curve (relative L2 over the reference's strain range) and the
 energy balance (max |energy_error| / final prescribed work).
+The full-size study (40 × 40 cm tension, 75 × 75 cm compression) and the choice of the
+default settings: bench/accuracy/work_precision.py, docs/accuracy.md.
 
 Sample run (from the repository root, after building build/perf):
     /usr/bin/python3 bench/perf/work_precision.py [BUILD_DIR]

@@ -12,9 +12,9 @@ contact:
   stiffness: 1.0e9       # Pa (paper: E_p = 100 kN/cm²)
 gravity: [0.0, 0.0]
 integrator:
-  scheme: verlet         # stable up to 6x the step of the paper's Gear scheme (docs/solver.md)
+  scheme: verlet         # the default: on the work-precision front (docs/accuracy.md)
 time:
-  dt_fraction: 0.5       # of the integrator's estimated critical step
+  dt_fraction: 1.4       # of the integrator's estimated critical step (the default; docs/accuracy.md)
   end: 0.02              # s; the stop strain ends the run first
 uniaxial:
   enabled: true

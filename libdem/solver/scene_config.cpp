@@ -57,12 +57,14 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
   s.boolean("contact.skip_intact_bonded", &c.skip_intact_bonded, true,
             "no contact detection between particles whose bonds are all intact");
   s.real_list("gravity", &c.gravity, {0.0, 0.0}, "m/s^2", "gravitational acceleration gx, gy");
-  s.text("integrator.scheme", &c.integrator, "gear6",
-         "gear6 (paper), gear5, gear4: Gear predictor-corrector; verlet: velocity Verlet",
+  // Defaults: the work-precision study of issue 9 (docs/accuracy.md, kDefaultScheme).
+  s.text("integrator.scheme", &c.integrator, kDefaultScheme,
+         "verlet: velocity Verlet (default, docs/accuracy.md); gear6 (the paper's), gear5, gear4: Gear predictor-corrector",
          {"gear6", "gear5", "gear4", "verlet"});
   s.real("time.dt", &c.dt, 0.0, "s", "time step (0: dt_fraction x the estimated critical step; paper: 5e-7 s)",
          Range::at_least(0));
-  s.real("time.dt_fraction", &c.dt_fraction, 0.1, "1", "time step as a fraction of the estimated critical step",
+  s.real("time.dt_fraction", &c.dt_fraction, kDefaultDtFraction, "1",
+         "time step as a fraction of the integrator's estimated critical step (a conservative bound: docs/accuracy.md)",
          Range::open(0, 10));
   s.required_real("time.end", &c.end_time, "s", "simulated end time", Range::greater_than(0));
   s.real("time.assumed_contacts", &c.assumed_contacts, 4.0, "1",
@@ -90,8 +92,10 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
   declare_uniaxial_config(s, c.uniaxial);
 }
 
-void validate_scene_config(const config::Schema& s, const SceneConfig& c) {
-  if (s.was_set("time.dt") && s.was_set("time.dt_fraction") && c.dt > 0.0)
+void validate_scene_config(const config::Schema& s, const SceneConfig& c, bool resolved) {
+  // A resolved config (a run directory's config.yaml, --restart) lists every
+  // key with its value, so both are "set" there.
+  if (!resolved && s.was_set("time.dt") && s.was_set("time.dt_fraction") && c.dt > 0.0)
     s.fail("time.dt", "give either time.dt or time.dt_fraction, not both");
   if (c.gravity.size() != 2) s.fail("gravity", "needs two numbers gx, gy");
   if (c.tangential_model == "spring" && !(c.tangential_stiffness > 0.0))

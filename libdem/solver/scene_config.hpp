@@ -11,6 +11,16 @@
 
 namespace dem {
 
+// Default integrator and time step, chosen on the work-precision front of
+// issue 9 (docs/accuracy.md, bench/accuracy/): velocity Verlet at 1.4 times
+// its estimated critical step 2/ω_max, the estimate being a Gershgorin upper
+// bound on ω_max. On the §4 tension plate and the §5 compression sample this
+// takes 3.0–3.2× fewer steps (and CPU time) than the paper's Δt = 5e-7 s with
+// Gear 6, with errors ≤ 4e-5 in the peak stress and ≤ 0.33 % over the curve;
+// the measured limit there is 2.0× the estimate (1.74× on a square lattice).
+inline constexpr const char* kDefaultScheme = "verlet";
+inline constexpr double kDefaultDtFraction = 1.4;
+
 struct SceneConfig {
   std::string mesh_file;           // particle mesh (.vtp from dem-mesh)
   double density = 2500.0;         // kg/m³
@@ -26,9 +36,9 @@ struct SceneConfig {
   double skin = 0.0;               // m, 0 = auto
   bool skip_intact_bonded = true;
   std::vector<double> gravity{0.0, 0.0}; // m/s²
-  std::string integrator = "gear6";
+  std::string integrator = kDefaultScheme;
   double dt = 0.0;                 // s (0: use dt_fraction)
-  double dt_fraction = 0.1;        // of Δt_crit
+  double dt_fraction = kDefaultDtFraction; // of the integrator's Δt_crit
   double end_time = 0.0;           // s
   double assumed_contacts = 4.0;
   double energy_factor = 10.0;
@@ -49,6 +59,8 @@ struct SceneConfig {
 
 void declare_scene_config(config::Schema& schema, SceneConfig& cfg);
 // Cross-field checks after loading; throws ConfigError located at the key.
-void validate_scene_config(const config::Schema& schema, const SceneConfig& cfg);
+// `resolved`: the config is a run's own resolved config.yaml (--restart),
+// which lists every key, so checks of which keys the user gave are skipped.
+void validate_scene_config(const config::Schema& schema, const SceneConfig& cfg, bool resolved = false);
 
 } // namespace dem

@@ -225,6 +225,10 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   std::string last_good = snapshot_bytes();
   if (restart) {
     RunProgress resumed = read_checkpoint(dir + kCheckpointFile, config_hash, s);
+    // The uniaxial monitor's running peak and fit sums (uniaxial_test.hpp).
+    if (uniaxial)
+      uniaxial->load_state(Snapshot::decode(read_file(dir + kCheckpointFile), dir + kCheckpointFile),
+                           dir + kCheckpointFile);
     history.text = std::move(resumed.history_csv);
     last_good = std::move(resumed.last_good_snapshot);
     std::printf("%s: restarting %s at step %zu, t = %.6g s\n", tool_name.c_str(), dir.c_str(), s.step_count(), s.time());
@@ -235,6 +239,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   auto write_checkpoint = [&]() {
     Snapshot snap = snapshot_of();
     put_checkpoint_records(snap, config_hash, RunProgress{history.text, last_good});
+    if (uniaxial) uniaxial->save_state(snap);
     write_file_atomically(dir + kCheckpointFile, snap.encode());
   };
   const std::size_t first_step = s.step_count();

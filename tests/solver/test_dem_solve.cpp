@@ -67,7 +67,10 @@ TEST_CASE("dem-solve writes a complete run directory", "[solver][tool]") {
   const std::string dir = kTmp + "/run_ok";
   fs::remove_all(dir);
   const std::string cfg = write_scene("ok", scene(mesh));
-  Run r = run("--config " + cfg + " --set output.run_dir=" + dir);
+  // Pinned to the old default step (≥ 200 steps, so the snapshot below exists);
+  // the test is about the run directory, not the default step (docs/accuracy.md).
+  const std::string pin = " --set integrator.scheme=gear6 --set time.dt_fraction=0.1";
+  Run r = run("--config " + cfg + " --set output.run_dir=" + dir + pin);
   REQUIRE(r.code == 0);
   for (const char* f : {"history.csv", "config.yaml", "provenance.yaml", "final.dsnap", "status.txt"})
     CHECK(fs::exists(dir + "/" + f));
@@ -81,12 +84,12 @@ TEST_CASE("dem-solve writes a complete run directory", "[solver][tool]") {
   CHECK(snap.text("config_hash").size() == 16);
   CHECK(snap.f64("mass").size() == 12);
   // The same run again is refused without --force, and the files stay.
-  r = run("--config " + cfg + " --set output.run_dir=" + dir);
+  r = run("--config " + cfg + " --set output.run_dir=" + dir + pin);
   CHECK(r.code == 5);
   CHECK(r.err.find("--force") != std::string::npos);
   // With --force it runs again and gives the same bytes.
   const std::string before = read_file(dir + "/final.dsnap");
-  REQUIRE(run("--config " + cfg + " --set output.run_dir=" + dir + " --force").code == 0);
+  REQUIRE(run("--config " + cfg + " --set output.run_dir=" + dir + pin + " --force").code == 0);
   CHECK(read_file(dir + "/final.dsnap") == before);
 }
 

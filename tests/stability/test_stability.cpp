@@ -148,7 +148,7 @@ TEST_CASE("a run beyond the critical step is stopped within a few steps with a c
 }
 
 TEST_CASE("long undamped elastic runs: no energy drift, balance closed", "[stability]") {
-  // 2e4 steps at the default Δt = 0.1·Δt_crit (docs/performance.md has the
+  // 2e4 steps at Δt = 0.1·Δt_crit, pinned (the former default; docs/performance.md has the
   // drift per 1e5 steps from bench_perf). Verlet is symplectic (bounded
   // energy error); Gear damps or amplifies weakly at this step.
   const OneThread one;
