@@ -83,7 +83,11 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
   s.real("output.checkpoint_interval", &c.checkpoint_interval, 600.0, "s",
          "wall time between checkpoints (0: off); a finished run removes its checkpoint", Range::at_least(0));
   s.boolean("output.progress", &c.progress, true, "progress line with ETA on stderr (only if it is a terminal)");
-  s.integer("run.threads", &c.threads, 0, "OpenMP threads (0: the OpenMP default); results do not depend on it",
+  // One thread by default: studies run many scenes side by side (make -j N),
+  // and on a machine shared with other jobs OpenMP's busy waiting made two
+  // threads 5-8x slower than one (docs/performance.md, Threads).
+  s.integer("run.threads", &c.threads, 1,
+            "OpenMP threads (0: all cores; set OMP_WAIT_POLICY=passive on a shared machine); results do not depend on it",
             Range::at_least(0));
   s.integer("run.seed", &c.seed, 1, "random seed (bond-strength scatter)", Range::at_least(0));
   s.list<GroupConfig>("groups", &c.groups, "particle groups: fixed, velocity-driven or loaded (boundary conditions)",

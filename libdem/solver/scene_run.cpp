@@ -5,6 +5,7 @@
 #include "libdem/core/output.hpp"
 #include "libdem/solver/checkpoint.hpp"
 
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -142,6 +143,10 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   const bool restart = !restart_dir.empty();
   install_stop_signal_handlers();
   if (cfg.threads > 0) omp_set_num_threads(static_cast<int>(cfg.threads));
+  if (cfg.threads != 1 && omp_get_max_threads() > 1 && std::getenv("OMP_WAIT_POLICY") == nullptr)
+    std::cerr << tool_name << ": note: " << omp_get_max_threads()
+              << " threads with OpenMP's default busy waiting; on a machine shared with other jobs set "
+                 "OMP_WAIT_POLICY=passive (docs/performance.md, Threads)\n";
   ParticleMesh mesh;
   std::unique_ptr<Solver> solver = make_scene_solver(cfg, schema, &mesh);
   Solver& s = *solver;

@@ -1,7 +1,9 @@
 # §5.2.1 compression of the microstructure sample (paper Fig. 10a, 11): 75 × 75 cm²,
 # 5501 particles, 46 macro particles, aggregate fraction 0.525, seven samples that
 # differ only in their random seeds (mesh and overlay), §5 parameters,
-# unrestricted platens. Quick variant: 20 × 20 cm² (400 particles), 6 macro particles.
+# unrestricted platens. Quick variant: 20 × 20 cm² (400 particles), 6 macro particles:
+# a pipeline check only — it cannot reach the peak (the §5 bonds need ≈ 1 mm of slip to
+# detach in shear, the 20 cm sample is shortened by 1.2 mm at ε = 6e-3; docs/microstructure.md).
 study: micro_compression
 title: "§5.2.1 Microstructure compression, seven seeds: ⟨sim*i⟩ and sim*1 (Fig. 10a, 11)"
 report: micro_compression

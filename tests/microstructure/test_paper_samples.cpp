@@ -45,9 +45,33 @@ TEST_CASE("paper samples on Voronoi meshes: fractions within 0.01 for seven seed
       std::size_t n_agg = 0;
       for (std::int32_t ph : r.assignment.phase) n_agg += ph == 1 ? 1u : 0u;
       CHECK(static_cast<double>(n_agg) / 5501.0 == Approx(smp.target).margin(0.03));
-      const InterfaceCensus c =
+      // Issue 6 census: (a) + (m) + (i) = all interfaces, and "every (i)
+      // interface lies on an edge between an aggregate and a matrix particle".
+      // The sentence holds literally with aggregate_pairs: aggregate. With the
+      // default (two different aggregates touching -> (i), reason in
+      // docs/microstructure.md) the (i) edges are the aggregate-matrix edges
+      // plus the between-aggregate ones, which the summary reports; these are
+      // rare with the paper's overlay (s ~ 0.74 leaves matrix between most
+      // cells): measured 0.6-1.1 % of the edges, bound 2 %.
+      const auto& ph = r.assignment.phase;
+      const auto& id = r.assignment.aggregate_id;
+      std::size_t agg_matrix = 0, different = 0;
+      for (const SharedEdge& e : edges) {
+        const auto i = static_cast<std::size_t>(e.i), j = static_cast<std::size_t>(e.j);
+        if (ph[i] != ph[j]) ++agg_matrix;
+        else if (ph[i] == 1 && id[i] != id[j]) ++different;
+      }
+      constexpr auto kI = static_cast<std::size_t>(InterfaceClass::interface_layer);
+      const InterfaceCensus lit =
+          interface_census(edges, r.assignment.phase, r.assignment.aggregate_id, AggregatePairPolicy::as_aggregate);
+      CHECK(lit.per_class[0] + lit.per_class[1] + lit.per_class[2] == edges.size());
+      CHECK(lit.per_class[kI] == agg_matrix);
+      const InterfaceCensus def =
           interface_census(edges, r.assignment.phase, r.assignment.aggregate_id, AggregatePairPolicy::as_interface_layer);
-      CHECK(c.per_class[0] + c.per_class[1] + c.per_class[2] == edges.size());
+      CHECK(def.per_class[0] + def.per_class[1] + def.per_class[2] == edges.size());
+      CHECK(def.per_class[kI] == agg_matrix + different);
+      CHECK(def.between_aggregates == different);
+      CHECK(static_cast<double>(different) <= 0.02 * static_cast<double>(edges.size()));
     }
   }
 }
