@@ -28,8 +28,12 @@ add_test(NAME studies:quick:micro_compression
          COMMAND ${check} ${studies_out}/micro_compression/results.json "Tensile splitting, mostly along the aggregate boundaries")
 add_test(NAME studies:quick:micro_tension
          COMMAND ${check} ${studies_out}/micro_tension/results.json "higher yield-stress dispersion")
+# (Not the cost per step: a timing depends on the machine's load, and since the
+# closed-form and compact yielding paths of session 2 the interfaces are no
+# longer the costlier model here; REPORT.md states the measured ratio.)
 add_test(NAME studies:quick:beams_vs_interfaces
-         COMMAND ${check} ${studies_out}/beams_vs_interfaces/results.json "Interfaces cost more per step than beams (§4.5), tension")
+         COMMAND ${check} ${studies_out}/beams_vs_interfaces/results.json
+                 "Interfaces soften gradually, beams fail more abruptly (§4.5), tension")
 add_test(NAME studies:quick:report COMMAND ${CMAKE_COMMAND} -E cat ${studies_out}/REPORT.md)
 foreach(t tension_size compression_platens micro_compression micro_tension beams_vs_interfaces report)
   set_tests_properties(studies:quick:${t} PROPERTIES FIXTURES_REQUIRED studies_quick LABELS "studies")
