@@ -455,9 +455,9 @@ def micro_compression(meta, runs, figs):
              (secant / e0 < 0.95) if (e0 and not no_peak) else None),
             ("Softening less pronounced than with the §4 model material (§5.2.1)", "less steep", cmp_txt, cmp_ok),
             ("Tensile splitting, mostly along the aggregate boundaries (Fig. 10b)", "along (i)", crack_txt, crack_ok),
-            ("Seeds differ little (paper shows ⟨sim*i⟩ and sim*1 close)", "—",
+            ("Seeds differ little (paper shows ⟨sim*i⟩ and sim*1 close; issue 6: peak scatter ≤ 10 %)", "≤ 10 %",
              "peaks %s MPa, coefficient of variation %.1f %%" % (", ".join("%.2f" % (p / 1e6) for p in peaks), 100 * cv),
-             None),
+             cv <= 0.10 if len(peaks) >= 2 else None),
             ("⟨sim*i⟩ near Vonk's low-friction (teflon/brush) curves after the peak", "—",
              "no experimental data in the repository: not compared", None)]
     out = ["Curves from: %s. ⟨sim*i⟩ = mean of the seven curves on common strains." % runs[0].source, "",
