@@ -440,19 +440,13 @@ DEM_HOT_INLINE unsigned InterfaceBondModel::closed_form_pair(std::size_t b, std:
 }
 
 InterfaceLaw InterfaceBondModel::law(std::size_t b) const {
+  // The hot record's law plus the plastic ranges; finish() derives their
+  // inverses (at set-up, before inv_du_ holds them, this is where they come from).
   const BondHot& g = hot_[b];
-  InterfaceLaw L;
-  L.K_n = g.K_n;
-  L.K_t = g.K_t;
-  L.sigma_n_max = g.sigma_n_max;
-  L.sigma_t_max = g.sigma_t_max;
-  L.tan_gamma = tan_gamma_;
-  L.tan_phi = tan_phi_;
-  L.tan_psi = tan_psi_;
+  InterfaceLaw L = hot_law(b);
   L.du_n_plastic = 2.0 * G_fn_[class_[b]] / g.sigma_n_max; // Eq. (17)
   L.du_t_plastic = 2.0 * G_ft_[class_[b]] / g.sigma_t_max;
   L.finish();
-  L.brittle = brittle_[b] != 0;
   return L;
 }
 
