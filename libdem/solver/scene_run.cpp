@@ -227,7 +227,28 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   history.uniaxial = uniaxial.get();
   history.header(s);
   history.row(s);
-  std::string last_good = snapshot_bytes();
+  // The last good state is taken at every history row, but encoded (a copy
+  // of ≈ 6 MB and its checksum on the §5 sample: 11 % of a whole test when
+  // done at every row) only when it is written: on instability or into a
+  // checkpoint. The file is the same bytes either way.
+  struct LastGood {
+    Snapshot snap;
+    std::string bytes;
+    bool encoded = false;
+  } last_good;
+  auto take_last_good = [&]() {
+    last_good.snap = snapshot_of();
+    s.save_output_records(last_good.snap);
+    last_good.encoded = false;
+  };
+  auto last_good_bytes = [&]() -> const std::string& {
+    if (!last_good.encoded) {
+      last_good.bytes = last_good.snap.encode();
+      last_good.encoded = true;
+    }
+    return last_good.bytes;
+  };
+  take_last_good();
   if (restart) {
     RunProgress resumed = read_checkpoint(dir + kCheckpointFile, config_hash, s);
     // The uniaxial monitor's running peak and fit sums (uniaxial_test.hpp).
@@ -235,7 +256,8 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
       uniaxial->load_state(Snapshot::decode(read_file(dir + kCheckpointFile), dir + kCheckpointFile),
                            dir + kCheckpointFile);
     history.text = std::move(resumed.history_csv);
-    last_good = std::move(resumed.last_good_snapshot);
+    last_good.bytes = std::move(resumed.last_good_snapshot);
+    last_good.encoded = true;
     std::printf("%s: restarting %s at step %zu, t = %.6g s\n", tool_name.c_str(), dir.c_str(), s.step_count(), s.time());
     std::fflush(stdout);
   }
@@ -243,7 +265,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   // that the continued run writes exactly the files of an uninterrupted one.
   auto write_checkpoint = [&]() {
     Snapshot snap = snapshot_of();
-    put_checkpoint_records(snap, config_hash, RunProgress{history.text, last_good});
+    put_checkpoint_records(snap, config_hash, RunProgress{history.text, last_good_bytes()});
     if (uniaxial) uniaxial->save_state(snap);
     write_file_atomically(dir + kCheckpointFile, snap.encode());
   };
@@ -258,7 +280,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   while (s.step_count() < total_steps) {
     const StepResult r = s.step();
     if (!r.ok) {
-      write_file_atomically(dir + "snapshot_last_good.dsnap", last_good);
+      write_file_atomically(dir + "snapshot_last_good.dsnap", last_good_bytes());
       history.text += "# unstable: " + r.message + "\n";
       write_file_atomically(dir + "history.csv", history.text);
       write_file_atomically(dir + "status.txt", "unstable: " + r.message + "\n");
@@ -274,7 +296,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
     }
     if (step % static_cast<std::size_t>(cfg.history_every) == 0 || last || stop) {
       history.row(s);
-      last_good = snapshot_bytes();
+      take_last_good();
       if (uniaxial && !uniaxial->stop_reason().empty() && !stop) {
         stop = true;
         status = uniaxial->stop_reason();
