@@ -57,8 +57,9 @@ void declare_bond_config(config::Schema& schema, BondConfig& cfg) {
                  "accept interfaces whose fracture energy is not larger than the elastic energy at the peak "
                  "(G_f <= ½σ^max·u*); such points then fail without a softening branch");
   schema.boolean("bonds.interface.closed_form_elastic", &c.closed_form_elastic, true,
-                 "evaluate never-yielded interfaces in closed form (false: every point through the return "
-                 "mapping; same result to round-off, for verification)");
+                 "evaluate never-yielded interfaces, and yielded ones while a bound proves all their points "
+                 "elastic (resting), in closed form (false: every point through the return mapping; same "
+                 "result to round-off, for verification)");
   schema.text("bonds.phases.mode", &cfg.classes.mode, "auto",
               "per-class interface parameters (paper §5.1, Eq. 21): auto (on when the mesh has aggregate "
               "particles, phase 1), on (also for a matrix-only mesh: every bond class (m) with bonds.phases.matrix), "

@@ -4,6 +4,7 @@
 #include "libdem/geometry/polygon.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -180,6 +181,13 @@ InterfaceBondModel::InterfaceBondModel(const ParticleMesh& mesh, const BondConfi
   block_elastic_.assign((nb + kBlock - 1) / kBlock, 0.0);
   block_dissipated_.assign(block_elastic_.size(), 0.0);
   shares_.assign(nb, KappaShares{});
+  resting_.assign(nb, Resting{});
+  resting_path_ = closed_form_ && tan_gamma_ >= 0.0 && tan_phi_ >= 0.0;
+  for (std::size_t k = 0; k < n_ip_; ++k) {
+    sum_xi_half_ += xi_half_[k];
+    sum_xi_half2_ += xi_half_[k] * xi_half_[k];
+    xi_half_max_ = std::max(xi_half_max_, xi_half_[k]);
+  }
   // 3 n_ip doubles per bond and up to 7 more so that the block of bond 0
   // (and, for even n_ip, every fourth bond's) starts on a cache line.
   history_.assign(3 * n_ip_ * nb + 8, 0.0);
@@ -343,6 +351,41 @@ DEM_HOT_INLINE T virgin_energy(T h, T K_n, T K_t, T un, T dn, T ut, T dt, double
   return 0.5 * h * (K_n * (un * un + 0.25 * xi2_mean * dn * dn) + K_t * (ut * ut + 0.25 * xi2_mean * dt * dt));
 }
 
+// A resting bond (see resting_step) in the edge frame: its reference ū, Δ,
+// the history's sums there and its elastic margins, one bond or two lanes.
+template <class T>
+struct RestingRef {
+  T un, ut, dn, dt, S_n, S_t, X_n, X_t, Q_n, Q_t, m1, m2;
+};
+template <class T>
+struct RestingSumsOf {
+  T sn, st, xsn, sn2, st2;
+};
+// Σσ_n,k etc. at σ_k = σ_k,ref + K (D + x_k E), x_k = ½ξ_k, from the sums at
+// the reference: Σσ = S + K (n D + Σx E), Σxσ = X + K (Σx D + Σx² E),
+// Σσ² = Q + 2K (D S + E X) + K² (n D² + 2 D E Σx + E² Σx²).
+template <class T>
+DEM_HOT_INLINE RestingSumsOf<T> resting_sums_of(const RestingRef<T>& r, T K_n, T K_t, T Dn, T Dt, T En, T Et, double n,
+                                                double sx, double sxx) {
+  RestingSumsOf<T> s;
+  s.sn = r.S_n + K_n * (n * Dn + sx * En);
+  s.st = r.S_t + K_t * (n * Dt + sx * Et);
+  s.xsn = r.X_n + K_n * (sx * Dn + sxx * En);
+  s.sn2 = r.Q_n + 2.0 * K_n * (Dn * r.S_n + En * r.X_n) + K_n * K_n * (n * Dn * Dn + 2.0 * Dn * En * sx + En * En * sxx);
+  s.st2 = r.Q_t + 2.0 * K_t * (Dt * r.S_t + Et * r.X_t) + K_t * K_t * (n * Dt * Dt + 2.0 * Dt * Et * sx + Et * Et * sxx);
+  return s;
+}
+// Elastic bound of a resting bond (see resting_step): the two left-hand
+// sides, to be compared with the margins m1, m2.
+template <class T>
+DEM_HOT_INLINE void resting_bound(T K_n, T K_t, T Dn, T Dt, T En, T Et, double x_max, double tan_gamma, double tan_phi,
+                                  T& rise1, T& rise2) {
+  const T a = K_n * (Dn + x_max * lane_abs(En));
+  const T bt = K_t * (lane_abs(Dt) + x_max * lane_abs(Et));
+  rise1 = a + bt * tan_gamma;
+  rise2 = a * tan_phi + bt;
+}
+
 } // namespace
 
 template <class Frame, class Hot>
@@ -393,49 +436,65 @@ DEM_HOT_INLINE bool InterfaceBondModel::closed_form_step(std::size_t b, BondForc
   return true;
 }
 
+// The lanes of a pair that completed (bit k of ok): resultant, last ū, Δ
+// and energy of bond k.
+template <class Last>
+DEM_HOT_INLINE static void store_pair(unsigned ok, const Resultant<Lanes>& r, const EdgeState<Lanes>& e, Lanes w,
+                                      std::span<BondForce> out, Last* last, double energy[2]) {
+  for (unsigned k = 0; k < 2; ++k) {
+    if (!(ok & (1u << k))) continue;
+    BondForce& o = out[k];
+    o.force_on_slave = {r.fx[k], r.fy[k]};
+    o.moment_on_master = r.mm[k];
+    o.moment_on_slave = r.ms[k];
+    last[k] = Last{e.un[k], e.ut[k], e.dn[k], e.dt[k]};
+    energy[k] = w[k];
+  }
+}
+
+// Bonds b and b + 1 and their particles' frames in two lanes.
+template <class Hot, class Frame>
+DEM_HOT_INLINE static EdgeInput<Lanes> pair_input(const std::vector<Hot>& hot, const std::vector<Frame>& frame,
+                                                  std::size_t b) {
+  const Hot& g0 = hot[b];
+  const Hot& g1 = hot[b + 1];
+  const Frame& M0 = frame[static_cast<std::size_t>(g0.master)];
+  const Frame& S0 = frame[static_cast<std::size_t>(g0.slave)];
+  const Frame& M1 = frame[static_cast<std::size_t>(g1.master)];
+  const Frame& S1 = frame[static_cast<std::size_t>(g1.slave)];
+  const EdgeInput<Lanes> in{{g0.t0.x, g1.t0.x},
+          {g0.t0.y, g1.t0.y},
+          {g0.mid_master.x, g1.mid_master.x},
+          {g0.mid_master.y, g1.mid_master.y},
+          {g0.mid_slave.x, g1.mid_slave.x},
+          {g0.mid_slave.y, g1.mid_slave.y},
+          {g0.h, g1.h},
+          {g0.K_n, g1.K_n},
+          {g0.K_t, g1.K_t},
+          {g0.sigma_n_max, g1.sigma_n_max},
+          {g0.sigma_t_max, g1.sigma_t_max},
+          {M0.x, M1.x},
+          {M0.y, M1.y},
+          {M0.c, M1.c},
+          {M0.s, M1.s},
+          {S0.x, S1.x},
+          {S0.y, S1.y},
+          {S0.c, S1.c},
+          {S0.s, S1.s}};
+  return in;
+}
+
 DEM_HOT_INLINE unsigned InterfaceBondModel::closed_form_pair(std::size_t b, std::span<BondForce> out, double energy[2]) {
   // Bonds b and b + 1 in the two lanes; lane k's results are written only if
   // that bond stayed elastic (bit k of the returned mask).
-  const BondHot& g0 = hot_[b];
-  const BondHot& g1 = hot_[b + 1];
-  const ParticleFrame& M0 = frame_[static_cast<std::size_t>(g0.master)];
-  const ParticleFrame& S0 = frame_[static_cast<std::size_t>(g0.slave)];
-  const ParticleFrame& M1 = frame_[static_cast<std::size_t>(g1.master)];
-  const ParticleFrame& S1 = frame_[static_cast<std::size_t>(g1.slave)];
-  const EdgeInput<Lanes> in{{g0.t0.x, g1.t0.x},
-                            {g0.t0.y, g1.t0.y},
-                            {g0.mid_master.x, g1.mid_master.x},
-                            {g0.mid_master.y, g1.mid_master.y},
-                            {g0.mid_slave.x, g1.mid_slave.x},
-                            {g0.mid_slave.y, g1.mid_slave.y},
-                            {g0.h, g1.h},
-                            {g0.K_n, g1.K_n},
-                            {g0.K_t, g1.K_t},
-                            {g0.sigma_n_max, g1.sigma_n_max},
-                            {g0.sigma_t_max, g1.sigma_t_max},
-                            {M0.x, M1.x},
-                            {M0.y, M1.y},
-                            {M0.c, M1.c},
-                            {M0.s, M1.s},
-                            {S0.x, S1.x},
-                            {S0.y, S1.y},
-                            {S0.c, S1.c},
-                            {S0.s, S1.s}};
+  const EdgeInput<Lanes> in = pair_input(hot_, frame_, b);
   const EdgeState<Lanes> e = edge_state(in);
   const Lanes f = end_point_yield(in, e, tan_gamma_, tan_phi_);
   const unsigned ok = (f[0] <= 0.0 ? 1u : 0u) | (f[1] <= 0.0 ? 2u : 0u);
   if (ok == 0) return 0;
   const Resultant<Lanes> r = closed_form_resultant(in, e, xi2_mean_);
   const Lanes w = virgin_energy(in.h, in.K_n, in.K_t, e.un, e.dn, e.ut, e.dt, xi2_mean_);
-  for (unsigned k = 0; k < 2; ++k) {
-    if (!(ok & (1u << k))) continue;
-    BondForce& o = out[b + k];
-    o.force_on_slave = {r.fx[k], r.fy[k]};
-    o.moment_on_master = r.mm[k];
-    o.moment_on_slave = r.ms[k];
-    virgin_[b + k] = VirginState{e.un[k], e.ut[k], e.dn[k], e.dt[k]};
-    energy[k] = w[k];
-  }
+  store_pair(ok, r, e, w, out.subspan(b, 2), &virgin_[b], energy);
   return ok;
 }
 
@@ -520,6 +579,12 @@ double InterfaceBondModel::bond_elastic_energy(std::size_t b) const {
   if (state_[b] == kVirgin)
     return virgin_energy(g.h, g.K_n, g.K_t, virgin_[b].un, virgin_[b].dn, virgin_[b].ut, virgin_[b].dt, xi2_mean_);
   if (state_[b] == kBroken) return 0.0;
+  if (state_[b] == kResting) {
+    const Resting& r = resting_[b];
+    const VirginState& v = virgin_[b];
+    const RestingSums s = resting_sums(b, v.un - r.un, v.ut - r.ut, v.dn - r.dn, v.dt - r.dt);
+    return yielded_energy(g.h / static_cast<double>(n_ip_), g.K_n, g.K_t, s.sn2, s.st2);
+  }
   double sn2 = 0.0, st2 = 0.0;
   square_sums(history(b), history(b) + n_ip_, n_ip_, sn2, st2);
   return yielded_energy(g.h / static_cast<double>(n_ip_), g.K_n, g.K_t, sn2, st2);
@@ -537,12 +602,127 @@ void InterfaceBondModel::recompute_elastic_total() {
   }
 }
 
+// ---------------------------------------------------------------- resting bonds
+
+// The one expression for the step, the energy after a restart and point().
+InterfaceBondModel::RestingSums InterfaceBondModel::resting_sums(std::size_t b, double Dn, double Dt, double En,
+                                                                 double Et) const {
+  const Resting& r = resting_[b];
+  const BondHot& g = hot_[b];
+  const RestingRef<double> ref{r.un, r.ut, r.dn, r.dt, r.S_n, r.S_t, r.X_n, r.X_t, r.Q_n, r.Q_t, r.m1, r.m2};
+  const RestingSumsOf<double> q =
+      resting_sums_of(ref, g.K_n, g.K_t, Dn, Dt, En, Et, static_cast<double>(n_ip_), sum_xi_half_, sum_xi_half2_);
+  return RestingSums{q.sn, q.st, q.xsn, q.sn2, q.st2};
+}
+
+// Called after a step in which no point of yielded bond b violated f1 or f2:
+// the history is σ at the last ū, Δ, which become the reference.
+void InterfaceBondModel::enter_resting(std::size_t b) {
+  const BondHot& g = hot_[b];
+  const VirginState& v = virgin_[b];
+  Resting& r = resting_[b];
+  r = Resting{v.un, v.ut, v.dn, v.dt};
+  const double* sn = history(b);
+  const double* st = sn + n_ip_;
+  const double* ka = st + n_ip_;
+  double m1 = std::numeric_limits<double>::infinity(), m2 = m1;
+  for (std::size_t k = 0; k < n_ip_; ++k) {
+    const double x = xi_half_[k], tau = std::abs(st[k]), soft = 1.0 - ka[k];
+    r.S_n += sn[k];
+    r.S_t += st[k];
+    r.X_n += x * sn[k];
+    r.X_t += x * st[k];
+    r.Q_n += sn[k] * sn[k];
+    r.Q_t += st[k] * st[k];
+    m1 = std::min(m1, -(sn[k] + tau * tan_gamma_ - soft * g.sigma_n_max)); // −f1, Eq. (12)
+    m2 = std::min(m2, -(sn[k] * tan_phi_ + tau - soft * g.sigma_t_max));   // −f2
+  }
+  r.m1 = m1;
+  r.m2 = m2;
+  state_[b] = kResting;
+}
+
+// Elastic bound: since the reference every point's σ_n changed by
+// K_n (D_n + x_k E_n) ≤ a = K_n (D_n + x_max |E_n|) and |σ_t| by at most
+// b = K_t (|D_t| + x_max |E_t|), so f1 rose by at most a + b tan γ and f2 by
+// at most a tan φ + b (tan γ, tan φ ≥ 0). Below the margins every point is
+// still elastic and the sums give the exact resultant. A NaN fails the test
+// (the point path then reports it). Written once for one bond (T = double)
+// and for two in SSE2 lanes, with the same bits.
+template <class T>
+DEM_HOT_INLINE static T resting_lanes(const EdgeInput<T>& in, const EdgeState<T>& e, const RestingRef<T>& r, double n,
+                                      double sx, double sxx, double x_max, double tan_gamma, double tan_phi,
+                                      Resultant<T>& res, T& energy, T& rise1, T& rise2) {
+  const T Dn = e.un - r.un, Dt = e.ut - r.ut, En = e.dn - r.dn, Et = e.dt - r.dt;
+  resting_bound(in.K_n, in.K_t, Dn, Dt, En, Et, x_max, tan_gamma, tan_phi, rise1, rise2);
+  const RestingSumsOf<T> q = resting_sums_of(r, in.K_n, in.K_t, Dn, Dt, En, Et, n, sx, sxx);
+  const T w = in.h / n; // tributary length, Eq. (19)
+  energy = 0.5 * w * (q.sn2 / in.K_n + q.st2 / in.K_t); // yielded_energy's expression
+  res = resultant_of(e, w * q.st, -w * q.sn, -in.h * w * q.xsn);
+  return w;
+}
+
+DEM_HOT_INLINE bool InterfaceBondModel::resting_step(std::size_t b, BondForce& out, double& elastic) {
+  const BondHot& g = hot_[b];
+  const Resting& rr = resting_[b];
+  const EdgeInput<double> in =
+      edge_input(g, frame_[static_cast<std::size_t>(g.master)], frame_[static_cast<std::size_t>(g.slave)]);
+  const EdgeState<double> e = edge_state(in);
+  const RestingRef<double> r{rr.un, rr.ut, rr.dn, rr.dt, rr.S_n, rr.S_t, rr.X_n, rr.X_t, rr.Q_n, rr.Q_t, rr.m1, rr.m2};
+  Resultant<double> res;
+  double energy = 0.0, rise1 = 0.0, rise2 = 0.0;
+  resting_lanes(in, e, r, static_cast<double>(n_ip_), sum_xi_half_, sum_xi_half2_, xi_half_max_, tan_gamma_, tan_phi_,
+                res, energy, rise1, rise2);
+  if (!(rise1 < r.m1 && rise2 < r.m2)) return false;
+  out.force_on_slave = {res.fx, res.fy};
+  out.moment_on_master = res.mm;
+  out.moment_on_slave = res.ms;
+  virgin_[b] = VirginState{e.un, e.ut, e.dn, e.dt};
+  elastic += energy;
+  return true;
+}
+
+DEM_HOT_INLINE unsigned InterfaceBondModel::resting_pair(std::size_t b, std::span<BondForce> out, double energy[2]) {
+  const EdgeInput<Lanes> in = pair_input(hot_, frame_, b);
+  const EdgeState<Lanes> e = edge_state(in);
+  const Resting& a = resting_[b];
+  const Resting& c = resting_[b + 1];
+  const RestingRef<Lanes> r{{a.un, c.un},   {a.ut, c.ut},   {a.dn, c.dn},   {a.dt, c.dt},
+                            {a.S_n, c.S_n}, {a.S_t, c.S_t}, {a.X_n, c.X_n}, {a.X_t, c.X_t},
+                            {a.Q_n, c.Q_n}, {a.Q_t, c.Q_t}, {a.m1, c.m1},   {a.m2, c.m2}};
+  Resultant<Lanes> res;
+  Lanes en, rise1, rise2;
+  resting_lanes(in, e, r, static_cast<double>(n_ip_), sum_xi_half_, sum_xi_half2_, xi_half_max_, tan_gamma_, tan_phi_,
+                res, en, rise1, rise2);
+  const unsigned ok = (rise1[0] < a.m1 && rise2[0] < a.m2 ? 1u : 0u) | (rise1[1] < c.m1 && rise2[1] < c.m2 ? 2u : 0u);
+  store_pair(ok, res, e, en, out.subspan(b, 2), &virgin_[b], energy);
+  return ok;
+}
+
+void InterfaceBondModel::leave_resting(std::size_t b) {
+  const Resting& r = resting_[b];
+  const BondHot& g = hot_[b];
+  const VirginState& v = virgin_[b];
+  const double Dn = v.un - r.un, Dt = v.ut - r.ut, En = v.dn - r.dn, Et = v.dt - r.dt;
+  double* sn = history(b);
+  double* st = sn + n_ip_;
+  for (std::size_t k = 0; k < n_ip_; ++k) {
+    sn[k] += g.K_n * (Dn + xi_half_[k] * En);
+    st[k] += g.K_t * (Dt + xi_half_[k] * Et);
+  }
+  state_[b] = kYielded;
+}
+
 DEM_HOT_INLINE void InterfaceBondModel::step_bond(std::size_t b, BondForce& out, double& elastic, double& dissipated,
                                                   std::size_t& detached) {
   if (state_[b] == kVirgin && closed_form_ && closed_form_step(b, out, elastic)) return;
   if (state_[b] == kBroken) {
     out = BondForce{};
     return;
+  }
+  if (state_[b] == kResting) {
+    if (resting_step(b, out, elastic)) return;
+    leave_resting(b); // a point may yield: back to the point history
   }
   // n_ip = 8 (the §5 samples) with the point count known to the compiler:
   // the point loops unroll, the chunk and odd-point bookkeeping folds away
@@ -618,6 +798,7 @@ template <std::size_t N>
   // or f2; (3) the sums for the resultant and the energy.
   constexpr std::size_t kChunk = 32;
   double sn_start[kChunk], st_start[kChunk];
+  bool any_returned = false; // some point took the return mapping in this step
   for (std::size_t c0 = 0; c0 < n; c0 += kChunk) {
     const std::size_t c1 = std::min(n, c0 + kChunk);
     std::uint32_t violating = 0; // bit k − c0
@@ -675,6 +856,7 @@ template <std::size_t N>
       }
       continue;
     }
+    any_returned = true;
     // The law once per bond and chunk, not per returning point.
     const InterfaceLaw L = hot_law(b);
     while (violating != 0) {
@@ -723,6 +905,7 @@ template <std::size_t N>
   // F_k on the master = w (σ_n n + σ_t t) with n = −p; lever ξ_k (h/2) t, so
   // the couple is Σ ξ_k (h/2)(−w σ_n,k) = −h w Σ ½ξ_k σ_n,k.
   out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn);
+  if (!any_returned && resting_path_) enter_resting(b);
   return elastic;
 }
 
@@ -786,6 +969,7 @@ std::size_t InterfaceBondModel::update(const PoseView& pose, std::span<BondForce
       unsigned ok = 0;
       double energy[2] = {0.0, 0.0};
       if (closed_form_ && state_[b] == kVirgin && state_[b + 1] == kVirgin) ok = closed_form_pair(b, out, energy);
+      else if (state_[b] == kResting && state_[b + 1] == kResting) ok = resting_pair(b, out, energy);
       for (unsigned k = 0; k < 2; ++k) {
         if (ok & (1u << k)) elastic += energy[k];
         else step_bond(b + k, out[b + k], elastic, dissipated, detached);
@@ -820,6 +1004,11 @@ PointState InterfaceBondModel::point(std::size_t b, std::size_t k) const {
   p.sigma_n = H[k];
   p.sigma_t = H[n_ip_ + k];
   p.kappa = H[2 * n_ip_ + k];
+  if (state_[b] == kResting) { // the history is at the reference (leave_resting's expression)
+    const Resting& r = resting_[b];
+    p.sigma_n += g.K_n * ((v.un - r.un) + xi_half_[k] * (v.dn - r.dn));
+    p.sigma_t += g.K_t * ((v.ut - r.ut) + xi_half_[k] * (v.dt - r.dt));
+  }
   // Eq. (7): σ = K (u − u^p). (For a detached bond u is the last one before
   // detachment and σ = 0.)
   p.up_n = un - p.sigma_n / g.K_n;
@@ -839,6 +1028,10 @@ double InterfaceBondModel::mean_kappa(std::size_t b) const {
   const double* kappa = history(b) + 2 * n_ip_;
   for (std::size_t k = 0; k < n_ip_; ++k) sum += kappa[k];
   return sum / static_cast<double>(n_ip_); // Eq. (20)
+}
+
+std::size_t InterfaceBondModel::resting_count() const {
+  return static_cast<std::size_t>(std::count(state_.begin(), state_.end(), kResting));
 }
 
 double InterfaceBondModel::elastic_energy() const { return elastic_total_; }
@@ -924,10 +1117,13 @@ std::string InterfaceBondModel::class_summary() const {
 // ---------------------------------------------------------------- checkpoint
 
 namespace {
-// Format 2 (compact point history): format 1 stored seven per-point arrays
-// and the points' last displacements; it cannot be converted exactly (the
-// last ū, Δ of a yielded bond were not kept), so it is refused.
-constexpr std::string_view kStateMagic = "dem-interface-bonds-state 2\n";
+// Format 3: format 2 (compact point history) plus the records of the resting
+// bonds (state 3), appended in bond order. A format-2 record has no resting
+// bonds and is read as such. Format 1 stored seven per-point arrays and the
+// points' last displacements; it cannot be converted exactly (the last ū, Δ
+// of a yielded bond were not kept), so it is refused.
+constexpr std::string_view kStateMagic = "dem-interface-bonds-state 3\n";
+constexpr std::string_view kStateMagic2 = "dem-interface-bonds-state 2\n";
 constexpr std::string_view kStatePrefix = "dem-interface-bonds-state ";
 
 // FNV-1a 64 over raw bytes: identifies the set-up (mesh, seed, parameters)
@@ -1002,19 +1198,25 @@ void InterfaceBondModel::save_state(std::string& out) const {
     put(out, field);
   }
   put(out, block_dissipated_);
+  std::uint64_t resting = 0;
+  for (std::uint8_t st : state_) resting += st == kResting ? 1 : 0;
+  put_count(out, resting);
+  for (std::size_t b = 0; b < size(); ++b)
+    if (state_[b] == kResting) out.append(reinterpret_cast<const char*>(&resting_[b]), sizeof(Resting));
 }
 
 void InterfaceBondModel::load_state(std::string_view in) {
-  if (in.substr(0, kStateMagic.size()) != kStateMagic) {
+  const bool format2 = in.substr(0, kStateMagic2.size()) == kStateMagic2;
+  if (!format2 && in.substr(0, kStateMagic.size()) != kStateMagic) {
     if (in.substr(0, kStatePrefix.size()) == kStatePrefix) {
       const std::string_view rest = in.substr(kStatePrefix.size());
       const std::string version(rest.substr(0, std::min(rest.find('\n'), std::size_t{16})));
       throw Error(ExitCode::bad_input_file,
                   "interface bond state: checkpoint has format dem-interface-bonds-state " + version +
-                      ", this dem reads only format 2 (the point history layout changed); "
+                      ", this dem reads formats 2 and 3 (the point history layout changed); "
                       "restart the run from the beginning with this version");
     }
-    throw Error(ExitCode::bad_input_file, "interface bond state: not a dem-interface-bonds-state 2 record");
+    throw Error(ExitCode::bad_input_file, "interface bond state: not a dem-interface-bonds-state 3 record");
   }
   Reader r{in, kStateMagic.size()};
   const std::uint64_t nb = r.count(), nip = r.count();
@@ -1025,15 +1227,26 @@ void InterfaceBondModel::load_state(std::string_view in) {
   if (r.count() != setup_fingerprint())
     throw Error(ExitCode::bad_input_file,
                 "interface bond state: checkpoint belongs to another set-up (mesh, seed or bond parameters differ)");
-  const std::size_t expected = kStateMagic.size() + 3 * sizeof(std::uint64_t) + state_.size() +
-                               sizeof(double) * (7 * size() + history_doubles() + block_dissipated_.size());
+  const std::size_t fixed = kStateMagic.size() + 3 * sizeof(std::uint64_t) + state_.size() +
+                            sizeof(double) * (7 * size() + history_doubles() + block_dissipated_.size());
+  std::uint64_t resting = 0; // records of resting bonds after the fixed part (format 3)
+  if (!format2 && in.size() >= fixed + sizeof resting) std::memcpy(&resting, in.data() + fixed, sizeof resting);
+  if (resting > size())
+    throw Error(ExitCode::bad_input_file, "interface bond state: more resting bonds than bonds");
+  const std::size_t expected = format2 ? fixed : fixed + sizeof resting + resting * sizeof(Resting);
   if (in.size() != expected)
     throw Error(ExitCode::bad_input_file, "interface bond state: checkpoint has " + std::to_string(in.size()) +
                                               " bytes, expected " + std::to_string(expected));
   std::vector<std::uint8_t> state(state_.size());
   r.get(state);
-  for (std::uint8_t s : state)
-    if (s > kBroken) throw Error(ExitCode::bad_input_file, "interface bond state: invalid bond state");
+  std::uint64_t resting_states = 0;
+  for (std::uint8_t s : state) {
+    if (s > kResting || (format2 && s == kResting))
+      throw Error(ExitCode::bad_input_file, "interface bond state: invalid bond state");
+    resting_states += s == kResting ? 1 : 0;
+  }
+  if (resting_states != resting)
+    throw Error(ExitCode::bad_input_file, "interface bond state: resting records do not match the bond states");
   state_ = std::move(state);
   std::vector<double> field(size());
   for (double VirginState::*m : {&VirginState::un, &VirginState::ut, &VirginState::dn, &VirginState::dt}) {
@@ -1049,6 +1262,15 @@ void InterfaceBondModel::load_state(std::string_view in) {
     for (std::size_t b = 0; b < size(); ++b) shares_[b].*m = field[b];
   }
   r.get(block_dissipated_);
+  if (!format2) {
+    r.count();
+    for (std::size_t b = 0; b < size(); ++b) {
+      if (state_[b] != kResting) continue;
+      r.need(sizeof(Resting));
+      std::memcpy(&resting_[b], in.data() + r.pos, sizeof(Resting));
+      r.pos += sizeof(Resting);
+    }
+  }
   if (r.pos != in.size()) throw Error(ExitCode::bad_input_file, "interface bond state: trailing bytes");
   recompute_elastic_total();
 }

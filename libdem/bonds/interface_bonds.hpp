@@ -53,6 +53,14 @@
 // derived for output (u^p = u − σ/K), the elastic energy is summed in the
 // same loop.
 //
+// Resting bonds. After a step in which no point of a yielded bond returned,
+// the bond rests: its history stays at that step's ū, Δ (the reference), with
+// the history's sums and its elastic margins min_k(−f1), min_k(−f2). While
+// the change since the reference cannot close the margins (a bound over all
+// points, resting_step) the bond is evaluated like a virgin one: in closed
+// form, two at a time, without reading the history. After the peak ≈ 98 % of
+// the yielded bonds of the §5 compression rest (docs/bonds.md).
+//
 // Classes (paper §5.1, Eq. 21): on a mesh with phases each bond takes the
 // mean parameters of its class (a / m / i, interface_class.hpp), then the
 // per-bond scatter; see ClassesConfig and docs/bonds.md.
@@ -121,6 +129,10 @@ public:
   double kappa_t_sum(std::size_t b) const { return shares_[b].t; }
   // Mean softening ⟨κ⟩ of Eq. (20).
   double mean_kappa(std::size_t b) const;
+  // True while bond b is yielded but rests (evaluated in closed form, see
+  // resting_step); how many bonds rest.
+  bool resting(std::size_t b) const { return state_[b] == kResting; }
+  std::size_t resting_count() const;
   // Number of interfaces whose law snaps back (reported at set-up).
   std::size_t snap_back_count() const { return snap_back_count_; }
 
@@ -145,6 +157,10 @@ private:
   static constexpr std::uint8_t kVirgin = 0;  // never yielded: closed-form path
   static constexpr std::uint8_t kYielded = 1; // point history in use
   static constexpr std::uint8_t kBroken = 2;  // detached (Eq. 20: ⟨κ⟩ = 1)
+  // Yielded, but every point stayed elastic in the last step: the history
+  // holds σ at the reference displacements of resting_[b], and the bond is
+  // evaluated in closed form from them while a bound proves it elastic.
+  static constexpr std::uint8_t kResting = 3;
 
   // The interface in the current pose, in the edge frame (t, p = t rotated
   // by +90°, pointing into the master) that turns with the master.
@@ -164,6 +180,21 @@ private:
   // One bond by the scalar route (closed form, return mapping or nothing).
   void step_bond(std::size_t b, BondForce& out, double& elastic, double& dissipated, std::size_t& detached);
   void fill_point_history(std::size_t b);
+  // Resting bonds (kResting). A yielded bond whose points all stayed elastic
+  // keeps its history at the reference ū, Δ of that step and a few sums of
+  // it; as long as the bound of resting_step proves every point elastic, its
+  // resultant and energy follow from the sums and the displacement since the
+  // reference (σ_k = σ_k,ref + K (D + ½ξ_k E), linear in ξ like the virgin
+  // path), without touching the history.
+  struct RestingSums {
+    double sn = 0.0, st = 0.0, xsn = 0.0, sn2 = 0.0, st2 = 0.0; // Σσ_n, Σσ_t, Σ ½ξσ_n, Σσ_n², Σσ_t²
+  };
+  void enter_resting(std::size_t b);
+  // Adds the energy and returns true if the bound proves bond b (resting) elastic.
+  bool resting_step(std::size_t b, BondForce& out, double& elastic);
+  unsigned resting_pair(std::size_t b, std::span<BondForce> out, double energy[2]); // as closed_form_pair
+  void leave_resting(std::size_t b); // history := σ at the last ū, Δ; back to kYielded
+  RestingSums resting_sums(std::size_t b, double Dn, double Dt, double En, double Et) const;
   // Everything but the closed-form path (kept out of line so that the hot
   // loop keeps its kinematics in registers): returns the bond's elastic
   // energy, adds its dissipation to `dissipated`, counts a detachment.
@@ -250,6 +281,17 @@ private:
     double n = 0.0, t = 0.0;
   };
   std::vector<KappaShares> shares_;
+  // Per bond, meaningful while it rests: the reference ū, Δ (un … dt), the
+  // history's sums at it (S = Σσ, X = Σ ½ξσ, Q = Σσ², for n and t) and the
+  // elastic margins m1 = min_k −f1, m2 = min_k −f2 (Eq. 12) at it.
+  struct Resting {
+    double un = 0.0, ut = 0.0, dn = 0.0, dt = 0.0;
+    double S_n = 0.0, S_t = 0.0, X_n = 0.0, X_t = 0.0, Q_n = 0.0, Q_t = 0.0;
+    double m1 = 0.0, m2 = 0.0;
+  };
+  std::vector<Resting> resting_;
+  bool resting_path_ = true; // off when tan γ or tan φ < 0 (the bound assumes ≥ 0) or without closed_form_elastic
+  double sum_xi_half_ = 0.0, sum_xi_half2_ = 0.0, xi_half_max_ = 0.0; // Σ ½ξ_k, Σ (½ξ_k)², max ½ξ_k
   // Point history, one block per bond: σ_n[n_ip], σ_t[n_ip], κ[n_ip]
   // (history(b)); the storage starts on a 64-byte boundary (history_offset_).
   std::vector<double> history_;

@@ -316,9 +316,9 @@ TEST_CASE("a format-1 checkpoint is refused with a message naming the format", "
   InterfaceBondModel m(mesh, paper_bonds(8), 1);
   std::string s;
   m.save_state(s);
-  REQUIRE(s.rfind("dem-interface-bonds-state 2\n", 0) == 0);
+  REQUIRE(s.rfind("dem-interface-bonds-state 3\n", 0) == 0);
   std::string v1 = s;
-  v1.replace(0, std::string("dem-interface-bonds-state 2").size(), "dem-interface-bonds-state 1");
+  v1.replace(0, std::string("dem-interface-bonds-state 3").size(), "dem-interface-bonds-state 1");
   try {
     m.load_state(v1);
     FAIL("format 1 accepted");
@@ -326,8 +326,115 @@ TEST_CASE("a format-1 checkpoint is refused with a message naming the format", "
     const std::string what = e.what();
     INFO(what);
     CHECK(what.find("dem-interface-bonds-state 1") != std::string::npos);
-    CHECK(what.find("format 2") != std::string::npos);
+    CHECK(what.find("formats 2 and 3") != std::string::npos);
   }
+}
+
+TEST_CASE("a format-2 checkpoint (no resting bonds) is read", "[bonds][state]") {
+  // Format 3 is format 2 plus the count and records of the resting bonds; a
+  // format-2 record is the same bytes without them.
+  const ParticleMesh mesh = square_grid(2, 1, a);
+  InterfaceBondModel m(mesh, paper_bonds(8), 1), fresh(mesh, paper_bonds(8), 1);
+  Poses pose(mesh);
+  std::vector<BondForce> out(1);
+  pose.x[1] += 1e-7; // elastic: no resting bond
+  m.update(pose.view(), out);
+  std::string s;
+  m.save_state(s);
+  REQUIRE(m.resting_count() == 0);
+  std::string v2 = s.substr(0, s.size() - sizeof(std::uint64_t)); // drop the zero count
+  v2.replace(0, std::string("dem-interface-bonds-state 3").size(), "dem-interface-bonds-state 2");
+  fresh.load_state(v2);
+  std::string back;
+  fresh.save_state(back);
+  CHECK(back == s);
+}
+
+TEST_CASE("a yielded interface that unloads rests in closed form with the point path's result", "[bonds][interface]") {
+  // Pull a pair open past its tensile strength (softening, κ < 1), unload,
+  // reload below the softened strength, then past it. The resting path
+  // (closed_form_elastic: true) must give the point-by-point forces and
+  // energies (closed_form_elastic: false) to round-off, rest while the pair
+  // unloads and leave the rest as soon as a point yields again.
+  const ParticleMesh mesh = square_grid(2, 1, a);
+  BondConfig fast_cfg = paper_bonds(8), slow_cfg = paper_bonds(8);
+  slow_cfg.interface.closed_form_elastic = false;
+  InterfaceBondModel fast(mesh, fast_cfg, 1), slow(mesh, slow_cfg, 1);
+  Poses pf(mesh), ps(mesh);
+  const double x0 = pf.x[1];
+  const InterfaceLaw L = fast.law(0);
+  const double u_peak = L.sigma_n_max / L.K_n;
+  // Opening path in units of u_peak: up to 1.6 (softening), down to 0.2,
+  // up to 1.2 (elastic again: the softened strength is not reached), up to 2.
+  std::vector<double> path;
+  for (int i = 0; i <= 160; ++i) path.push_back(i / 100.0);
+  for (int i = 159; i >= 20; --i) path.push_back(i / 100.0);
+  for (int i = 21; i <= 200; ++i) path.push_back(i / 100.0);
+  std::vector<BondForce> of(1), os(1);
+  bool rested_unloading = false;
+  double max_err = 0.0, max_energy_err = 0.0;
+  std::size_t step = 0;
+  for (double u : path) {
+    pf.x[1] = ps.x[1] = x0 + u * u_peak;
+    pf.theta[1] = ps.theta[1] = 1e-3 * u * u_peak / a; // a small rotation: a linear distribution too
+    fast.update(pf.view(), of);
+    slow.update(ps.view(), os);
+    const double scale = L.sigma_n_max * a;
+    max_err = std::max({max_err, norm(of[0].force_on_slave - os[0].force_on_slave) / scale,
+                        std::abs(of[0].moment_on_master - os[0].moment_on_master) / (scale * a),
+                        std::abs(of[0].moment_on_slave - os[0].moment_on_slave) / (scale * a)});
+    max_energy_err = std::max(max_energy_err, std::abs(fast.elastic_energy() - slow.elastic_energy()) /
+                                                  (0.5 * L.sigma_n_max * u_peak * a));
+    for (std::size_t k = 0; k < 8; ++k) {
+      REQUIRE(fast.point(0, k).sigma_n == Approx(slow.point(0, k).sigma_n).margin(1e-9 * L.sigma_n_max));
+      REQUIRE(fast.point(0, k).kappa == Approx(slow.point(0, k).kappa).epsilon(1e-9).margin(1e-12));
+    }
+    if (step > 165 && step < 290) rested_unloading = rested_unloading || fast.resting(0);
+    ++step;
+  }
+  CHECK(fast.mean_kappa(0) > 0.0);
+  CHECK(fast.intact(0));
+  CHECK(rested_unloading);
+  CHECK_FALSE(fast.resting(0)); // softening again at the end
+  CHECK(max_err < 1e-9);
+  CHECK(max_energy_err < 1e-9);
+  CHECK(fast.dissipated_energy() == Approx(slow.dissipated_energy()).epsilon(1e-9));
+  // The point path never rests.
+  CHECK(slow.resting_count() == 0);
+}
+
+TEST_CASE("a checkpoint of resting bonds continues identically", "[bonds][state]") {
+  // A random walk that yields bonds, then moves them back: some rest. The
+  // record round-trips byte-exactly and the two models continue with the
+  // same bits.
+  const ParticleMesh mesh = square_grid(6, 4, a);
+  BondConfig cfg = paper_bonds(8);
+  cfg.interface.scatter = 0.1;
+  InterfaceBondModel m1(mesh, cfg, 5), m2(mesh, cfg, 5);
+  Poses pose(mesh), start(mesh);
+  std::vector<BondForce> o1(m1.size()), o2(m2.size());
+  random_walk(m1, pose, 1, 150, o1);
+  // Half way back towards the start: the yielded bonds unload.
+  for (std::size_t p = 0; p < pose.x.size(); ++p) {
+    pose.x[p] = 0.5 * (pose.x[p] + start.x[p]);
+    pose.y[p] = 0.5 * (pose.y[p] + start.y[p]);
+    pose.theta[p] *= 0.5;
+  }
+  m1.update(pose.view(), o1);
+  m1.update(pose.view(), o1);
+  REQUIRE(m1.resting_count() > 0);
+  std::string s1, s2;
+  m1.save_state(s1);
+  m2.load_state(s1);
+  m2.save_state(s2);
+  CHECK(s1 == s2);
+  CHECK(m2.resting_count() == m1.resting_count());
+  CHECK(m2.elastic_energy() == m1.elastic_energy());
+  Poses p2 = pose;
+  random_walk(m1, pose, 2, 100, o1);
+  random_walk(m2, p2, 2, 100, o2);
+  CHECK(std::memcmp(o1.data(), o2.data(), o1.size() * sizeof(BondForce)) == 0);
+  CHECK(m1.elastic_energy() == m2.elastic_energy());
 }
 
 TEST_CASE("the compact yielded path follows advance_point at every point", "[bonds][interface]") {
