@@ -162,8 +162,8 @@ int main(int argc, char** argv) {
     for (int r = 0; r < reps; ++r) {
       const StageTimes before = times_of(s->profile());
       for (int k = 0; k < steps; ++k)
-        if (!s->step().ok) {
-          std::fprintf(stderr, "bench_perf: unstable at step %zu\n", s->step_count());
+        if (const StepResult res = s->step(); !res.ok) {
+          std::fprintf(stderr, "bench_perf: unstable at step %zu: %s\n", s->step_count(), res.message.c_str());
           return 1;
         }
       const StageTimes after = times_of(s->profile());
