@@ -7,7 +7,9 @@
 // for the segments
 //   start      the first 300 steps (all bonds virgin: the closed-form path),
 //   pre_peak   from step 0 to the block of the peak stress,
-//   post_peak  from there to the stop,
+//   post_peak  from there to the stop, split into
+//   drop       the peak to the first block below half the peak stress and
+//   softened   from there to the stop,
 //   whole      everything (the step loop; the set-up is the row setup),
 // plus the peak stress and strain, so that a run is identified by its result.
 //
@@ -103,6 +105,13 @@ int main(int argc, char** argv) {
     std::size_t peak = 0;
     for (std::size_t k = 1; k < blocks.size(); ++k)
       if (std::abs(blocks[k].stress) > std::abs(blocks[peak].stress)) peak = k;
+    // The softened tail: from the first block after the peak below half the peak stress.
+    std::size_t half = blocks.size() - 1;
+    for (std::size_t k = peak; k < blocks.size(); ++k)
+      if (std::abs(blocks[k].stress) < 0.5 * std::abs(blocks[peak].stress)) {
+        half = k;
+        break;
+      }
     const Block& first = blocks.front();
     const Block& top = blocks[peak];
     const Block& last = blocks.back();
@@ -115,6 +124,8 @@ int main(int argc, char** argv) {
     row("start", 300, start_wall, start_cpu);
     row("pre_peak", top.step, top.wall - first.wall, top.cpu - first.cpu);
     row("post_peak", last.step - top.step, last.wall - top.wall, last.cpu - top.cpu);
+    row("drop", blocks[half].step - top.step, blocks[half].wall - top.wall, blocks[half].cpu - top.cpu);
+    row("softened", last.step - blocks[half].step, last.wall - blocks[half].wall, last.cpu - blocks[half].cpu);
     row("whole", last.step, last.wall - first.wall, last.cpu - first.cpu);
     std::printf("# peak stress %.6g Pa at step %zu (strain %.6g); stopped at step %zu: %s\n", top.stress, top.step,
                 top.strain, last.step,
