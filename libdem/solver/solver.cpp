@@ -509,7 +509,7 @@ void Solver::gather_forces(double t) {
       }
     }
   };
-  if (n < settings_.parallel_min_particles || omp_get_max_threads() == 1) {
+  if (n < settings_.parallel_min_gather_particles || omp_get_max_threads() == 1) {
     scatter(0, n);
   } else {
 #pragma omp parallel

@@ -51,9 +51,16 @@ struct SolverSettings {
   double assumed_contacts = 4.0; // contacts assumed per particle for Δt_crit when it has fewer
   double energy_factor = 10.0;   // kinetic energy above this × the energy supplied = unstable
   std::size_t parallel_min_pairs = 4096; // fewer near candidate pairs: the narrow phase runs serially
-  // Fewer particles: the force gather (and the vertex update of the narrow
-  // phase) run serially; a fork costs about as much as 1,000 particles' gather.
+  // Fewer particles: the vertex update of the narrow phase runs serially; a
+  // fork costs about as much as 1,000 particles' update.
   std::size_t parallel_min_particles = 4096;
+  // Fewer particles: the force gather runs serially. Each thread of the
+  // parallel gather streams every slot and bond and adds only to its own
+  // particles (the same additions in the same order as a serial pass), so
+  // only the writes split: on the 5,501-particle §5 sample 2 threads took
+  // 2.44 s (active wait) and 3.45 s (passive) against 2.28 s serial over a
+  // whole test (docs/performance.md, session 3).
+  std::size_t parallel_min_gather_particles = 65536;
 };
 
 // Wall-clock seconds spent in each stage (printed at the end of a run), and

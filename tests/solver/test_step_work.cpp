@@ -146,6 +146,7 @@ TEST_CASE("parallel gather with contacts and breaking bonds: same bits on 1 and 
     st.gravity = {0.0, -9.81};
     st.parallel_min_pairs = 0;
     st.parallel_min_particles = 0;
+    st.parallel_min_gather_particles = 0;
     Solver s(std::move(p), pos, st, {}, std::move(bonds));
     s.set_time_step(0.3 * s.critical_time_step());
     for (std::size_t i = 0; i < nx * nx; ++i) {
