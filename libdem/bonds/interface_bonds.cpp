@@ -760,9 +760,121 @@ DEM_HOT_INLINE double InterfaceBondModel::yield_point(const InterfaceLaw& L, dou
   return r.dissipated;
 }
 
-template <std::size_t N>
-[[gnu::noinline]] double InterfaceBondModel::update_yielding(std::size_t b, BondForce& out, double& dissipated,
-                                                             std::size_t& detached) {
+// Pass 2 of update_yielding for a law that softens (not brittle): the
+// points c0 … c1 − 1 whose bit is set in `violating` (bit k − c0) take the
+// return mapping, two at a time through return_map_pair (the moduli once per
+// bond and chunk, the three candidate sets without branches: ≈ 99 % of the
+// returns before the peak); a lane it hands on, and an odd last point, go
+// through return_map. A pair with one violating point is returned whole:
+// the elastic lane gives its trial state and exact zeros. The shares of Δκ
+// and the plastic work are added point after point, as yield_point does, in
+// registers (the pair's results are not reloaded from memory), so every
+// point and every sum has return_map's bits.
+DEM_HOT_INLINE double InterfaceBondModel::return_points(const InterfaceLaw& L, double* sn, double* st, double* ka,
+                                                        const double* sn_start, const double* st_start,
+                                                        std::size_t c0, std::size_t c1, std::uint32_t violating,
+                                                        KappaShares& shares, bool& softened) {
+  const SofteningReturn P = softening_return(L);
+  const Lanes one{1.0, 1.0};
+  KappaShares sh = shares; // a local: the history stores could alias the member
+  double work = 0.0;
+  detail::Mask2 reached_one = detail::mask_all(false); // lanes with κ0 < 1 and κ = 1 after the return
+  std::size_t k = c0;
+  for (; k + 1 < c1; k += 2) {
+    if (((violating >> (k - c0)) & 3u) == 0) continue;
+    const Lanes snt = load2(sn + k), stt = load2(st + k), kappa0 = load2(ka + k);
+    const Lanes sn0 = load2(sn_start + (k - c0)), st0 = load2(st_start + (k - c0));
+    PairReturn r = return_map_pair(P, sn0, st0, kappa0, snt, stt);
+    if (r.fallback != 0) { // κ0 = 1, κ reaching 1 or no admissible set: the general return
+      for (unsigned j = 0; j < 2; ++j) {
+        if (((r.fallback >> j) & 1u) == 0) continue;
+        const PointReturn q = return_map(L, sn0[j], st0[j], kappa0[j], snt[j], stt[j]);
+        r.sigma_n[j] = q.sigma_n;
+        r.sigma_t[j] = q.sigma_t;
+        r.kappa[j] = q.kappa;
+        r.dk_n[j] = q.dk_n;
+        r.dk_t[j] = q.dk_t;
+        r.dissipated[j] = q.dissipated;
+      }
+    }
+    store2(sn + k, r.sigma_n);
+    store2(st + k, r.sigma_t);
+    store2(ka + k, r.kappa);
+    sh.n += r.dk_n[0];
+    sh.t += r.dk_t[0];
+    work += r.dissipated[0];
+    sh.n += r.dk_n[1];
+    sh.t += r.dk_t[1];
+    work += r.dissipated[1];
+    reached_one = detail::mask_or(reached_one,
+                                  detail::mask_and(detail::lanes_le(one, r.kappa), detail::lanes_lt(kappa0, one)));
+  }
+  if (k < c1 && ((violating >> (k - c0)) & 1u) != 0)
+    work += yield_point(L, sn + k, st + k, ka + k, sn_start[k - c0], st_start[k - c0], sh, softened);
+  shares = sh;
+  softened = softened || detail::mask_bits(reached_one) != 0;
+  return work;
+}
+
+#if defined(DEM_LAW_QUAD)
+namespace {
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d load4_halves(const double* p) {
+  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 2), 1);
+}
+} // namespace
+
+// return_points with four points per AVX register (return_map_quad), for a
+// chunk of a multiple of four points (n_ip = 8), called from the AVX2 copy of
+// the update: the same returns, the same hand-ons and the same order of the
+// sums, so the same bits as return_points.
+[[gnu::target("avx2"), gnu::noinline]] double InterfaceBondModel::return_points_quad(
+    const InterfaceLaw& L, double* sn, double* st, double* ka, const double* sn_start, const double* st_start,
+    std::size_t c0, std::size_t c1, std::uint32_t violating, KappaShares& shares, bool& softened) {
+  const SofteningReturn P = softening_return(L);
+  const __m256d one = _mm256_set1_pd(1.0);
+  KappaShares sh = shares;
+  double work = 0.0;
+  __m256d reached_one = _mm256_setzero_pd();
+  for (std::size_t k = c0; k + 3 < c1; k += 4) {
+    if (((violating >> (k - c0)) & 15u) == 0) continue;
+    // The trial pass stored these in 16-byte halves; one 32-byte load of two
+    // such stores cannot be forwarded from them (it waits until they have
+    // retired), two 16-byte loads can.
+    const __m256d snt = load4_halves(sn + k), stt = load4_halves(st + k), kappa0 = _mm256_loadu_pd(ka + k);
+    const __m256d sn0 = load4_halves(sn_start + (k - c0)), st0 = load4_halves(st_start + (k - c0));
+    QuadReturn r = return_map_quad(P, sn0, st0, kappa0, snt, stt);
+    if (r.fallback != 0) {
+      for (unsigned j = 0; j < 4; ++j) {
+        if (((r.fallback >> j) & 1u) == 0) continue;
+        const PointReturn q = return_map(L, sn0[j], st0[j], kappa0[j], snt[j], stt[j]);
+        r.sigma_n[j] = q.sigma_n;
+        r.sigma_t[j] = q.sigma_t;
+        r.kappa[j] = q.kappa;
+        r.dk_n[j] = q.dk_n;
+        r.dk_t[j] = q.dk_t;
+        r.dissipated[j] = q.dissipated;
+      }
+    }
+    _mm256_storeu_pd(sn + k, r.sigma_n);
+    _mm256_storeu_pd(st + k, r.sigma_t);
+    _mm256_storeu_pd(ka + k, r.kappa);
+    for (unsigned j = 0; j < 4; ++j) {
+      sh.n += r.dk_n[j];
+      sh.t += r.dk_t[j];
+      work += r.dissipated[j];
+    }
+    reached_one = _mm256_or_pd(reached_one, _mm256_and_pd(_mm256_cmp_pd(one, r.kappa, _CMP_LE_OQ),
+                                                          _mm256_cmp_pd(kappa0, one, _CMP_LT_OQ)));
+  }
+  shares = sh;
+  softened = softened || _mm256_movemask_pd(reached_one) != 0;
+  return work;
+}
+#endif
+
+template <std::size_t N, bool Wide>
+DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce& out, double& dissipated,
+                                                       std::size_t& detached) {
   const EdgeKinematics e = kinematics(b); // the same bits as the hot path's
   if (state_[b] == kVirgin) {
     fill_point_history(b); // from the previous end-point displacements
@@ -859,11 +971,21 @@ template <std::size_t N>
     any_returned = true;
     // The law once per bond and chunk, not per returning point.
     const InterfaceLaw L = hot_law(b);
-    while (violating != 0) {
-      const auto j = static_cast<std::size_t>(std::countr_zero(violating));
-      violating &= violating - 1;
-      plastic_work += yield_point(L, sn + c0 + j, st + c0 + j, ka + c0 + j, sn_start[j], st_start[j],
-                                  shares_[b], softened);
+    if (L.brittle) {
+      while (violating != 0) {
+        const auto j = static_cast<std::size_t>(std::countr_zero(violating));
+        violating &= violating - 1;
+        plastic_work += yield_point(L, sn + c0 + j, st + c0 + j, ka + c0 + j, sn_start[j], st_start[j],
+                                    shares_[b], softened);
+      }
+    } else {
+#if defined(DEM_LAW_QUAD)
+      if constexpr (Wide) {
+        plastic_work +=
+            return_points_quad(L, sn, st, ka, sn_start, st_start, c0, c1, violating, shares_[b], softened);
+      } else
+#endif
+        plastic_work += return_points(L, sn, st, ka, sn_start, st_start, c0, c1, violating, shares_[b], softened);
     }
     for (k = c0; k + 1 < c1; k += 2) {
       const Lanes x = load2(xi_half + k);
@@ -907,6 +1029,38 @@ template <std::size_t N>
   out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn);
   if (!any_returned && resting_path_) enter_resting(b);
   return elastic;
+}
+
+#if defined(__GNUC__) && defined(__x86_64__)
+namespace {
+bool cpu_has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2") != 0;
+  return yes;
+}
+} // namespace
+
+// The update for n_ip = 8 compiled for AVX2, chosen at run time: the
+// trial and sum passes are the same SSE2-width operations in VEX form (three
+// operands, no register copies), the returns go four points at a time
+// (return_points_quad). No FMA in the "avx2" target, so nothing is
+// contracted: the same bits as the SSE2 update (measured: history.csv of the
+// §5 compression identical, docs/bonds.md).
+[[gnu::target("avx2"), gnu::noinline]] double InterfaceBondModel::update_yielding_avx2(std::size_t b, BondForce& out,
+                                                                                      double& dissipated,
+                                                                                      std::size_t& detached) {
+  return yielding_step<8, true>(b, out, dissipated, detached);
+}
+#endif
+
+template <std::size_t N>
+[[gnu::noinline]] double InterfaceBondModel::update_yielding(std::size_t b, BondForce& out, double& dissipated,
+                                                             std::size_t& detached) {
+#if defined(__GNUC__) && defined(__x86_64__)
+  if constexpr (N == 8) {
+    if (cpu_has_avx2()) return update_yielding_avx2(b, out, dissipated, detached);
+  }
+#endif
+  return yielding_step<N, false>(b, out, dissipated, detached);
 }
 
 std::size_t InterfaceBondModel::update(const PoseView& pose, std::span<BondForce> out) {
