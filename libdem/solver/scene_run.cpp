@@ -83,6 +83,25 @@ struct History {
 
 } // namespace
 
+namespace {
+// Files NAME.tmp.DIGITS in a run directory and its snapshots/ folder:
+// temporaries of write_file_atomically whose process died before the rename.
+void remove_stale_temporaries(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const fs::path& folder : {fs::path(dir), fs::path(dir) / "snapshots"}) {
+    if (!fs::is_directory(folder, ec)) continue;
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
+      const std::string name = e.path().filename().string();
+      const auto at = name.rfind(".tmp.");
+      if (at == std::string::npos || at + 5 >= name.size() || !e.is_regular_file(ec)) continue;
+      if (name.find_first_not_of("0123456789", at + 5) != std::string::npos) continue;
+      fs::remove(e.path(), ec);
+    }
+  }
+}
+} // namespace
+
 std::unique_ptr<Solver> make_scene_solver(const SceneConfig& cfg, const config::Schema& schema, ParticleMesh* mesh_out) {
   ParticleMesh mesh;
   try {
@@ -163,6 +182,10 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   const std::string dir = (restart ? restart_dir : cfg.run_dir) + "/";
   if (restart) {
     // The run's own files stay as they are; only the checkpoint is read (below).
+    // A run killed while it wrote a file leaves write_file_atomically's
+    // temporary (NAME.tmp.PID) behind; it is never the only copy of anything
+    // (the rename had not happened), so it is removed.
+    remove_stale_temporaries(dir);
     if (read_file(dir + "config.yaml") != config_text)
       throw FileFormatError(dir + "config.yaml", "does not re-resolve to itself (edited by hand, or the relative "
                                                  "paths need the original working directory)");
@@ -178,6 +201,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
     for (const char* f : {"history.csv", "status.txt", "config.yaml", "provenance.yaml", "final.dsnap",
                           "snapshot_last_good.dsnap", kCheckpointFile})
       fs::remove(fs::path(cfg.run_dir) / f, ec);
+    remove_stale_temporaries(cfg.run_dir);
     if (fs::is_directory(fs::path(cfg.run_dir) / "snapshots", ec))
       for (const auto& e : fs::directory_iterator(fs::path(cfg.run_dir) / "snapshots", ec))
         if (e.path().extension() == ".dsnap" && e.path().filename().string().rfind("step_", 0) == 0)

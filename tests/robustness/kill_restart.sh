@@ -41,6 +41,11 @@ case "$sig" in
     ;;
   KILL)
     [[ $code -eq 137 ]] || { echo "exit code $code after SIGKILL, expected 137"; exit 1; }
+    # A kill during a write leaves the writer's temporary (NAME.tmp.PID); the
+    # restart must remove it (the file lists are compared below). Make sure
+    # there is one, whatever the moment of the kill was.
+    : > "$run/history.csv.tmp.$pid"
+    : > "$run/snapshots/step_0000000001.dsnap.tmp.$pid"
     ;;
 esac
 [[ -f "$run/checkpoint.dsnap" ]] || { echo "no checkpoint after SIG$sig"; exit 1; }
