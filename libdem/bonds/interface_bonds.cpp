@@ -1,5 +1,6 @@
 #include "libdem/bonds/interface_bonds.hpp"
 
+#include "libdem/core/cpu_features.hpp"
 #include "libdem/core/error.hpp"
 #include "libdem/geometry/polygon.hpp"
 
@@ -463,24 +464,24 @@ DEM_HOT_INLINE static EdgeInput<Lanes> pair_input(const std::vector<Hot>& hot, c
   const Frame& M1 = frame[static_cast<std::size_t>(g1.master)];
   const Frame& S1 = frame[static_cast<std::size_t>(g1.slave)];
   const EdgeInput<Lanes> in{{g0.t0.x, g1.t0.x},
-          {g0.t0.y, g1.t0.y},
-          {g0.mid_master.x, g1.mid_master.x},
-          {g0.mid_master.y, g1.mid_master.y},
-          {g0.mid_slave.x, g1.mid_slave.x},
-          {g0.mid_slave.y, g1.mid_slave.y},
-          {g0.h, g1.h},
-          {g0.K_n, g1.K_n},
-          {g0.K_t, g1.K_t},
-          {g0.sigma_n_max, g1.sigma_n_max},
-          {g0.sigma_t_max, g1.sigma_t_max},
-          {M0.x, M1.x},
-          {M0.y, M1.y},
-          {M0.c, M1.c},
-          {M0.s, M1.s},
-          {S0.x, S1.x},
-          {S0.y, S1.y},
-          {S0.c, S1.c},
-          {S0.s, S1.s}};
+                            {g0.t0.y, g1.t0.y},
+                            {g0.mid_master.x, g1.mid_master.x},
+                            {g0.mid_master.y, g1.mid_master.y},
+                            {g0.mid_slave.x, g1.mid_slave.x},
+                            {g0.mid_slave.y, g1.mid_slave.y},
+                            {g0.h, g1.h},
+                            {g0.K_n, g1.K_n},
+                            {g0.K_t, g1.K_t},
+                            {g0.sigma_n_max, g1.sigma_n_max},
+                            {g0.sigma_t_max, g1.sigma_t_max},
+                            {M0.x, M1.x},
+                            {M0.y, M1.y},
+                            {M0.c, M1.c},
+                            {M0.s, M1.s},
+                            {S0.x, S1.x},
+                            {S0.y, S1.y},
+                            {S0.c, S1.c},
+                            {S0.s, S1.s}};
   return in;
 }
 
@@ -604,14 +605,18 @@ void InterfaceBondModel::recompute_elastic_total() {
 
 // ---------------------------------------------------------------- resting bonds
 
-// The one expression for the step, the energy after a restart and point().
+// A resting record in the form resting_sums_of and resting_lanes take.
+template <class Rec>
+static RestingRef<double> resting_ref(const Rec& r) {
+  return {r.un, r.ut, r.dn, r.dt, r.S_n, r.S_t, r.X_n, r.X_t, r.Q_n, r.Q_t, r.m1, r.m2};
+}
+
+// The one expression for the step and the energy after a restart.
 InterfaceBondModel::RestingSums InterfaceBondModel::resting_sums(std::size_t b, double Dn, double Dt, double En,
                                                                  double Et) const {
-  const Resting& r = resting_[b];
   const BondHot& g = hot_[b];
-  const RestingRef<double> ref{r.un, r.ut, r.dn, r.dt, r.S_n, r.S_t, r.X_n, r.X_t, r.Q_n, r.Q_t, r.m1, r.m2};
   const RestingSumsOf<double> q =
-      resting_sums_of(ref, g.K_n, g.K_t, Dn, Dt, En, Et, static_cast<double>(n_ip_), sum_xi_half_, sum_xi_half2_);
+      resting_sums_of(resting_ref(resting_[b]), g.K_n, g.K_t, Dn, Dt, En, Et, static_cast<double>(n_ip_), sum_xi_half_, sum_xi_half2_);
   return RestingSums{q.sn, q.st, q.xsn, q.sn2, q.st2};
 }
 
@@ -650,7 +655,7 @@ void InterfaceBondModel::enter_resting(std::size_t b) {
 // (the point path then reports it). Written once for one bond (T = double)
 // and for two in SSE2 lanes, with the same bits.
 template <class T>
-DEM_HOT_INLINE static T resting_lanes(const EdgeInput<T>& in, const EdgeState<T>& e, const RestingRef<T>& r, double n,
+DEM_HOT_INLINE static void resting_lanes(const EdgeInput<T>& in, const EdgeState<T>& e, const RestingRef<T>& r, double n,
                                       double sx, double sxx, double x_max, double tan_gamma, double tan_phi,
                                       Resultant<T>& res, T& energy, T& rise1, T& rise2) {
   const T Dn = e.un - r.un, Dt = e.ut - r.ut, En = e.dn - r.dn, Et = e.dt - r.dt;
@@ -659,16 +664,14 @@ DEM_HOT_INLINE static T resting_lanes(const EdgeInput<T>& in, const EdgeState<T>
   const T w = in.h / n; // tributary length, Eq. (19)
   energy = 0.5 * w * (q.sn2 / in.K_n + q.st2 / in.K_t); // yielded_energy's expression
   res = resultant_of(e, w * q.st, -w * q.sn, -in.h * w * q.xsn);
-  return w;
 }
 
 DEM_HOT_INLINE bool InterfaceBondModel::resting_step(std::size_t b, BondForce& out, double& elastic) {
   const BondHot& g = hot_[b];
-  const Resting& rr = resting_[b];
   const EdgeInput<double> in =
       edge_input(g, frame_[static_cast<std::size_t>(g.master)], frame_[static_cast<std::size_t>(g.slave)]);
   const EdgeState<double> e = edge_state(in);
-  const RestingRef<double> r{rr.un, rr.ut, rr.dn, rr.dt, rr.S_n, rr.S_t, rr.X_n, rr.X_t, rr.Q_n, rr.Q_t, rr.m1, rr.m2};
+  const RestingRef<double> r = resting_ref(resting_[b]);
   Resultant<double> res;
   double energy = 0.0, rise1 = 0.0, rise2 = 0.0;
   resting_lanes(in, e, r, static_cast<double>(n_ip_), sum_xi_half_, sum_xi_half2_, xi_half_max_, tan_gamma_, tan_phi_,
@@ -699,16 +702,20 @@ DEM_HOT_INLINE unsigned InterfaceBondModel::resting_pair(std::size_t b, std::spa
   return ok;
 }
 
-void InterfaceBondModel::leave_resting(std::size_t b) {
+StressPoint InterfaceBondModel::resting_change(std::size_t b, std::size_t k) const {
   const Resting& r = resting_[b];
   const BondHot& g = hot_[b];
   const VirginState& v = virgin_[b];
-  const double Dn = v.un - r.un, Dt = v.ut - r.ut, En = v.dn - r.dn, Et = v.dt - r.dt;
+  return {g.K_n * ((v.un - r.un) + xi_half_[k] * (v.dn - r.dn)), g.K_t * ((v.ut - r.ut) + xi_half_[k] * (v.dt - r.dt))};
+}
+
+void InterfaceBondModel::leave_resting(std::size_t b) {
   double* sn = history(b);
   double* st = sn + n_ip_;
   for (std::size_t k = 0; k < n_ip_; ++k) {
-    sn[k] += g.K_n * (Dn + xi_half_[k] * En);
-    st[k] += g.K_t * (Dt + xi_half_[k] * Et);
+    const StressPoint d = resting_change(b, k);
+    sn[k] += d.sigma_n;
+    st[k] += d.sigma_t;
   }
   state_[b] = kYielded;
 }
@@ -1032,13 +1039,6 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
 }
 
 #if defined(__GNUC__) && defined(__x86_64__)
-namespace {
-bool cpu_has_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2") != 0;
-  return yes;
-}
-} // namespace
-
 // The update for n_ip = 8 compiled for AVX2, chosen at run time: the
 // trial and sum passes are the same SSE2-width operations in VEX form (three
 // operands, no register copies), the returns go four points at a time
@@ -1158,10 +1158,10 @@ PointState InterfaceBondModel::point(std::size_t b, std::size_t k) const {
   p.sigma_n = H[k];
   p.sigma_t = H[n_ip_ + k];
   p.kappa = H[2 * n_ip_ + k];
-  if (state_[b] == kResting) { // the history is at the reference (leave_resting's expression)
-    const Resting& r = resting_[b];
-    p.sigma_n += g.K_n * ((v.un - r.un) + xi_half_[k] * (v.dn - r.dn));
-    p.sigma_t += g.K_t * ((v.ut - r.ut) + xi_half_[k] * (v.dt - r.dt));
+  if (state_[b] == kResting) { // the history is at the reference
+    const StressPoint d = resting_change(b, k);
+    p.sigma_n += d.sigma_n;
+    p.sigma_t += d.sigma_t;
   }
   // Eq. (7): σ = K (u − u^p). (For a detached bond u is the last one before
   // detachment and σ = 0.)

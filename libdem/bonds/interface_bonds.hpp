@@ -196,6 +196,8 @@ private:
   bool resting_step(std::size_t b, BondForce& out, double& elastic);
   unsigned resting_pair(std::size_t b, std::span<BondForce> out, double energy[2]); // as closed_form_pair
   void leave_resting(std::size_t b); // history := σ at the last ū, Δ; back to kYielded
+  // K (D + ½ξ_k E) of point k: its stress now minus its stored (reference) stress.
+  StressPoint resting_change(std::size_t b, std::size_t k) const;
   RestingSums resting_sums(std::size_t b, double Dn, double Dt, double En, double Et) const;
   // Everything but the closed-form path (kept out of line so that the hot
   // loop keeps its kinematics in registers): returns the bond's elastic

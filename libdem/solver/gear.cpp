@@ -12,6 +12,7 @@
 // 6 values 3/16, 251/360, 1, 11/18, 1/6, 1/60. (A&T note 3/20 instead of
 // 3/16 for c_0 of the 6-value scheme when forces depend on velocities; the
 // position-only value is used, as in the model notes §3.)
+#include "libdem/core/cpu_features.hpp"
 #include "libdem/solver/integrator.hpp"
 
 #include "libdem/core/error.hpp"
@@ -102,10 +103,6 @@ void over_dofs(std::size_t n, Kernel kernel) {
 // same on either path and on any machine.
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #define DEM_GEAR_AVX2 1
-bool cpu_has_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2") != 0;
-  return yes;
-}
 #define DEM_INLINE [[gnu::always_inline]] inline
 #else
 #define DEM_GEAR_AVX2 0

@@ -4,6 +4,7 @@
 // Symplectic and time-reversible; on a linear oscillator stable up to
 // ω·Δt = 2 with bounded energy error. Velocity-dependent forces (damping)
 // see the half-step velocity, which makes them first-order accurate only.
+#include "libdem/core/cpu_features.hpp"
 #include "libdem/solver/integrator.hpp"
 
 #include <algorithm>
@@ -19,10 +20,6 @@ constexpr std::size_t kParallelMinDofs = 65536;
 // (no FMA in the "avx2" target, so nothing is contracted), same bits.
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
 #define DEM_VERLET_AVX2 1
-bool cpu_has_avx2() {
-  static const bool yes = __builtin_cpu_supports("avx2") != 0;
-  return yes;
-}
 #define DEM_INLINE [[gnu::always_inline]] inline
 #else
 #define DEM_VERLET_AVX2 0
