@@ -29,6 +29,11 @@ if(DEM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# No fused multiply-add contraction anywhere: the code paths compiled for AVX-512
+# (whose target includes FMA) must give the bits of the baseline x86-64 code. The
+# baseline and the "avx2" target have no FMA, so their code is unchanged by this.
+add_compile_options(-ffp-contract=off)
+
 # Tool version string baked into every output file's provenance.
 find_package(Git QUIET)
 set(DEM_GIT_REVISION "unknown")

@@ -767,6 +767,25 @@ DEM_HOT_INLINE double InterfaceBondModel::yield_point(const InterfaceLaw& L, dou
   return r.dissipated;
 }
 
+// The lanes a vector return handed on (bit j of r.fallback: κ0 = 1, κ
+// reaching 1 or no admissible set), by the general return_map. R is the
+// pair's, quad's or oct's result, V its vector type (taken by reference:
+// this helper is inlined into the AVX copies and has no target of its own).
+template <class R, class V>
+DEM_HOT_INLINE static void hand_on(const InterfaceLaw& L, R& r, unsigned lanes, const V& sn0, const V& st0,
+                                   const V& kappa0, const V& snt, const V& stt) {
+  for (unsigned j = 0; j < lanes; ++j) {
+    if (((r.fallback >> j) & 1u) == 0) continue;
+    const PointReturn q = return_map(L, sn0[j], st0[j], kappa0[j], snt[j], stt[j]);
+    r.sigma_n[j] = q.sigma_n;
+    r.sigma_t[j] = q.sigma_t;
+    r.kappa[j] = q.kappa;
+    r.dk_n[j] = q.dk_n;
+    r.dk_t[j] = q.dk_t;
+    r.dissipated[j] = q.dissipated;
+  }
+}
+
 // Pass 2 of update_yielding for a law that softens (not brittle): the
 // points c0 … c1 − 1 whose bit is set in `violating` (bit k − c0) take the
 // return mapping, two at a time through return_map_pair (the moduli once per
@@ -792,18 +811,7 @@ DEM_HOT_INLINE double InterfaceBondModel::return_points(const InterfaceLaw& L, d
     const Lanes snt = load2(sn + k), stt = load2(st + k), kappa0 = load2(ka + k);
     const Lanes sn0 = load2(sn_start + (k - c0)), st0 = load2(st_start + (k - c0));
     PairReturn r = return_map_pair(P, sn0, st0, kappa0, snt, stt);
-    if (r.fallback != 0) { // κ0 = 1, κ reaching 1 or no admissible set: the general return
-      for (unsigned j = 0; j < 2; ++j) {
-        if (((r.fallback >> j) & 1u) == 0) continue;
-        const PointReturn q = return_map(L, sn0[j], st0[j], kappa0[j], snt[j], stt[j]);
-        r.sigma_n[j] = q.sigma_n;
-        r.sigma_t[j] = q.sigma_t;
-        r.kappa[j] = q.kappa;
-        r.dk_n[j] = q.dk_n;
-        r.dk_t[j] = q.dk_t;
-        r.dissipated[j] = q.dissipated;
-      }
-    }
+    if (r.fallback != 0) hand_on(L, r, 2, sn0, st0, kappa0, snt, stt);
     store2(sn + k, r.sigma_n);
     store2(st + k, r.sigma_t);
     store2(ka + k, r.kappa);
@@ -850,18 +858,7 @@ namespace {
     const __m256d snt = load4_halves(sn + k), stt = load4_halves(st + k), kappa0 = _mm256_loadu_pd(ka + k);
     const __m256d sn0 = load4_halves(sn_start + (k - c0)), st0 = load4_halves(st_start + (k - c0));
     QuadReturn r = return_map_quad(P, sn0, st0, kappa0, snt, stt);
-    if (r.fallback != 0) {
-      for (unsigned j = 0; j < 4; ++j) {
-        if (((r.fallback >> j) & 1u) == 0) continue;
-        const PointReturn q = return_map(L, sn0[j], st0[j], kappa0[j], snt[j], stt[j]);
-        r.sigma_n[j] = q.sigma_n;
-        r.sigma_t[j] = q.sigma_t;
-        r.kappa[j] = q.kappa;
-        r.dk_n[j] = q.dk_n;
-        r.dk_t[j] = q.dk_t;
-        r.dissipated[j] = q.dissipated;
-      }
-    }
+    if (r.fallback != 0) hand_on(L, r, 4, sn0, st0, kappa0, snt, stt);
     _mm256_storeu_pd(sn + k, r.sigma_n);
     _mm256_storeu_pd(st + k, r.sigma_t);
     _mm256_storeu_pd(ka + k, r.kappa);
@@ -1052,11 +1049,119 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
 }
 #endif
 
+#if defined(DEM_LAW_OCT)
+namespace {
+// Σ of the eight lanes in the order of the two-lane loops of yielding_step:
+// lane 0 of the pair sums points 0, 2, 4, 6 and lane 1 points 1, 3, 5, 7,
+// each starting from +0.0, then lane 0 + lane 1, then the (absent) odd
+// point's +0.0. Chunk i of the register is the pair (2i, 2i + 1).
+[[gnu::target("avx512f,avx512dq"), gnu::always_inline]] inline double pairwise_sum(__m512d v) {
+  __m128d acc = _mm_add_pd(_mm_setzero_pd(), _mm512_extractf64x2_pd(v, 0));
+  acc = _mm_add_pd(acc, _mm512_extractf64x2_pd(v, 1));
+  acc = _mm_add_pd(acc, _mm512_extractf64x2_pd(v, 2));
+  acc = _mm_add_pd(acc, _mm512_extractf64x2_pd(v, 3));
+  const double odd_point = 0.0;
+  return acc[0] + acc[1] + odd_point;
+}
+} // namespace
+
+// The update of a yielded n_ip = 8 interface with all eight points in one
+// AVX-512 register: trial state (Eq. 7) and check (Eq. 12), the return of
+// the violating points (return_map_oct; return_map for the lanes it hands
+// on) and the sums of the resultant stay in registers — the AVX2 update
+// stores the trial state, reads it back for the return and again for the
+// sums. Every value is computed by yielding_step<8>'s operations in its
+// order (the shares and the plastic work point by point, over the groups
+// of four points that have a violating point, as return_points_quad adds
+// them), so the bits are the same; test_interface_bond.cpp compares the
+// three paths. A brittle law takes the AVX2 update (rare, scalar returns).
+[[gnu::target("avx512f,avx512dq"), gnu::noinline]] double InterfaceBondModel::update_yielding_avx512(
+    std::size_t b, BondForce& out, double& dissipated, std::size_t& detached) {
+  if (brittle_[b] != 0) return update_yielding_avx2(b, out, dissipated, detached);
+  const EdgeKinematics e = kinematics(b);
+  if (state_[b] == kVirgin) {
+    fill_point_history(b);
+    state_[b] = kYielded;
+  }
+  VirginState& last = virgin_[b];
+  const double dun = e.un - last.un, dut = e.ut - last.ut, ddn = e.dn - last.dn, ddt = e.dt - last.dt;
+  last = VirginState{e.un, e.ut, e.dn, e.dt};
+  const BondHot& g = hot_[b];
+  double* sn = history(b);
+  double* st = sn + 8;
+  double* ka = st + 8;
+  const __m512d x = _mm512_loadu_pd(xi_half_.data());
+  const __m512d sn0 = _mm512_loadu_pd(sn), st0 = _mm512_loadu_pd(st), kappa0 = _mm512_loadu_pd(ka);
+  const __m512d one = _mm512_set1_pd(1.0), zero = _mm512_setzero_pd();
+  // σ^tr = σ + K (δū + ½ξ_k δΔ), Eq. (7); f1, f2 of Eq. (12).
+  const __m512d snt = _mm512_add_pd(
+      sn0, _mm512_mul_pd(_mm512_set1_pd(g.K_n), _mm512_add_pd(_mm512_set1_pd(dun), _mm512_mul_pd(x, _mm512_set1_pd(ddn)))));
+  const __m512d stt = _mm512_add_pd(
+      st0, _mm512_mul_pd(_mm512_set1_pd(g.K_t), _mm512_add_pd(_mm512_set1_pd(dut), _mm512_mul_pd(x, _mm512_set1_pd(ddt)))));
+  const __m512d tau = _mm512_abs_pd(stt), soft = _mm512_sub_pd(one, kappa0);
+  const __m512d f1 = _mm512_sub_pd(_mm512_add_pd(snt, _mm512_mul_pd(tau, _mm512_set1_pd(tan_gamma_))),
+                                   _mm512_mul_pd(soft, _mm512_set1_pd(g.sigma_n_max)));
+  const __m512d f2 = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(snt, _mm512_set1_pd(tan_phi_)), tau),
+                                   _mm512_mul_pd(soft, _mm512_set1_pd(g.sigma_t_max)));
+  const unsigned violating =
+      static_cast<unsigned>(detail::not8(detail::le(f1, zero) & detail::le(f2, zero))); // NaN violates
+  __m512d s_n = snt, s_t = stt;
+  double plastic_work = 0.0;
+  bool softened = false;
+  if (violating != 0) {
+    const InterfaceLaw L = hot_law(b);
+    OctReturn r = return_map_oct(softening_return(L), sn0, st0, kappa0, snt, stt);
+    if (r.fallback != 0) hand_on(L, r, 8, sn0, st0, kappa0, snt, stt);
+    s_n = r.sigma_n;
+    s_t = r.sigma_t;
+    _mm512_storeu_pd(ka, r.kappa);
+    KappaShares sh = shares_[b];
+    double work = 0.0;
+    for (unsigned q = 0; q < 2; ++q) {
+      if (((violating >> (4 * q)) & 15u) == 0) continue;
+      for (unsigned j = 4 * q; j < 4 * q + 4; ++j) {
+        sh.n += r.dk_n[j];
+        sh.t += r.dk_t[j];
+        work += r.dissipated[j];
+      }
+    }
+    shares_[b] = sh;
+    plastic_work += work;
+    softened = (detail::le(one, r.kappa) & detail::lt(kappa0, one)) != 0;
+  }
+  _mm512_storeu_pd(sn, s_n);
+  _mm512_storeu_pd(st, s_t);
+  const double sum_sn = pairwise_sum(s_n), sum_st = pairwise_sum(s_t), sum_xsn = pairwise_sum(_mm512_mul_pd(x, s_n));
+  const double w = g.h / 8.0; // tributary length, Eq. (19)
+  const double elastic = yielded_energy(w, g.K_n, g.K_t, pairwise_sum(_mm512_mul_pd(s_n, s_n)),
+                                        pairwise_sum(_mm512_mul_pd(s_t, s_t)));
+  const double dissipated_now = w * plastic_work;
+  dissipated_[b] += dissipated_now;
+  dissipated += dissipated_now;
+  if (softened && std::all_of(ka, ka + 8, [](double kappa) { return kappa >= 1.0; })) {
+    // Detachment (Eq. 20), as in yielding_step.
+    dissipated_[b] += elastic;
+    dissipated += elastic;
+    for (std::size_t i = 0; i < 8; ++i) sn[i] = st[i] = 0.0;
+    state_[b] = kBroken;
+    out = BondForce{};
+    ++detached;
+    return 0.0;
+  }
+  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn);
+  if (violating == 0 && resting_path_) enter_resting(b);
+  return elastic;
+}
+#endif
+
 template <std::size_t N>
 [[gnu::noinline]] double InterfaceBondModel::update_yielding(std::size_t b, BondForce& out, double& dissipated,
                                                              std::size_t& detached) {
 #if defined(__GNUC__) && defined(__x86_64__)
   if constexpr (N == 8) {
+#if defined(DEM_LAW_OCT)
+    if (cpu_has_avx512()) return update_yielding_avx512(b, out, dissipated, detached);
+#endif
     if (cpu_has_avx2()) return update_yielding_avx2(b, out, dissipated, detached);
   }
 #endif

@@ -211,6 +211,10 @@ private:
   template <std::size_t N, bool Wide>
   double yielding_step(std::size_t b, BondForce& out, double& dissipated, std::size_t& detached);
   double update_yielding_avx2(std::size_t b, BondForce& out, double& dissipated, std::size_t& detached);
+  // The n_ip = 8 update with the eight points in one AVX-512 register and
+  // the trial state kept in registers (chosen when the CPU has AVX-512F/DQ;
+  // the same bits).
+  double update_yielding_avx512(std::size_t b, BondForce& out, double& dissipated, std::size_t& detached);
   // Return mapping of one point of a bond with law L, whose trial stress
   // (*sn, *st, in the history) violates f1 or f2; σ at the start of the step
   // (sn0, st0). Adds the shares of Δκ to the bond's, returns the plastic

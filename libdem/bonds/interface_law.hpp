@@ -511,6 +511,81 @@ DEM_QUAD_INLINE __m256d bc(double x) { return _mm256_set1_pd(x); }
   out.fallback = static_cast<unsigned>(_mm256_movemask_pd(fallback));
   return out;
 }
+
+// The same return for eight points in one AVX-512 register (all points of an
+// n_ip = 8 interface), for a caller compiled for "avx512f,avx512dq". Again
+// return_map_pair's operations line by line; the lane masks live in mask
+// registers, `blend` becomes a masked move and an and-with-mask a zeroing
+// move (+0.0 where the mask is clear, as _mm256_and_pd gives). No FMA: the
+// project compiles with -ffp-contract=off, so a·b + c stays two roundings.
+#define DEM_LAW_OCT 1
+struct OctReturn {
+  __m512d sigma_n, sigma_t, kappa, dk_n, dk_t, dissipated;
+  unsigned fallback = 0; // bit j: lane j needs return_map
+};
+
+#define DEM_OCT_INLINE [[gnu::target("avx512f,avx512dq"), gnu::always_inline]] inline
+namespace detail {
+DEM_OCT_INLINE __mmask8 le(__m512d a, __m512d b) { return _mm512_cmp_pd_mask(a, b, _CMP_LE_OQ); }
+DEM_OCT_INLINE __mmask8 lt(__m512d a, __m512d b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+DEM_OCT_INLINE __m512d bc8(double x) { return _mm512_set1_pd(x); }
+DEM_OCT_INLINE __mmask8 all8(bool on) { return on ? __mmask8{0xFF} : __mmask8{0}; }
+DEM_OCT_INLINE __mmask8 not8(__mmask8 m) { return static_cast<__mmask8>(~m); }
+} // namespace detail
+
+DEM_OCT_INLINE OctReturn return_map_oct(const SofteningReturn& P, __m512d sigma_n0, __m512d sigma_t0, __m512d kappa0,
+                                        __m512d sn_tr, __m512d st_tr) {
+  using detail::le, detail::lt, detail::not8, detail::bc8, detail::all8;
+  const __m512d zero = _mm512_setzero_pd(), one = bc8(1.0), tol = bc8(P.tol), minus_tol = bc8(-P.tol);
+  const detail::Moduli& m = P.m;
+  const __m512d tau = _mm512_abs_pd(st_tr);
+  const __m512d sign_t = _mm512_mask_blend_pd(le(zero, st_tr), bc8(-1.0), one); // st ≥ 0 ? 1 : −1
+  const __m512d soft = _mm512_sub_pd(one, kappa0);
+  const __m512d f1 = _mm512_sub_pd(_mm512_add_pd(sn_tr, _mm512_mul_pd(tau, bc8(P.tan_gamma))),
+                                   _mm512_mul_pd(soft, bc8(P.sigma_n_max)));
+  const __m512d f2 = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(sn_tr, bc8(P.tan_phi)), tau),
+                                   _mm512_mul_pd(soft, bc8(P.sigma_t_max)));
+  const __mmask8 f1_le = le(f1, zero), f2_le = le(f2, zero), f1_gt = lt(zero, f1), f2_gt = lt(zero, f2);
+  const __mmask8 elastic = f1_le & f2_le;
+  const __mmask8 tension_trial = f1_gt & f2_le, shear_trial = f2_gt & f1_le;
+  const __m512d A11 = bc8(m.A11), A12 = bc8(m.A12), A21 = bc8(m.A21), A22 = bc8(m.A22), det = bc8(P.det), Kt = bc8(P.K_t);
+  const __m512d l1_t = _mm512_div_pd(f1, A11);
+  const __mmask8 ok_t = all8(m.A11 > 0.0) & le(zero, l1_t) & le(_mm512_sub_pd(f2, _mm512_mul_pd(A21, l1_t)), tol);
+  const __m512d l2_s = _mm512_div_pd(f2, A22);
+  const __mmask8 ok_s = all8(m.A22 > 0.0) & le(zero, l2_s) & le(_mm512_sub_pd(f1, _mm512_mul_pd(A12, l2_s)), tol) &
+                        le(minus_tol, _mm512_sub_pd(tau, _mm512_mul_pd(Kt, l2_s)));
+  const __m512d l1_c = _mm512_div_pd(_mm512_sub_pd(_mm512_mul_pd(f1, A22), _mm512_mul_pd(A12, f2)), det);
+  const __m512d l2_c = _mm512_div_pd(_mm512_sub_pd(_mm512_mul_pd(A11, f2), _mm512_mul_pd(A21, f1)), det);
+  const __mmask8 ok_c = all8(P.det > 0.0) & le(zero, l1_c) & le(zero, l2_c) &
+                        le(minus_tol, _mm512_sub_pd(tau, _mm512_mul_pd(Kt, l2_c)));
+  const __mmask8 pick_t = ok_t & (tension_trial | (not8(ok_c) & not8(shear_trial & ok_s)));
+  const __mmask8 pick_s = ok_s & (shear_trial | not8(ok_c | ok_t));
+  const __mmask8 pick_c = not8(pick_t | pick_s) & ok_c;
+  const __m512d l1 = _mm512_mask_blend_pd(pick_t, _mm512_maskz_mov_pd(pick_c, l1_c), l1_t);
+  const __m512d l2 = _mm512_mask_blend_pd(pick_s, _mm512_maskz_mov_pd(pick_c, l2_c), l2_s);
+  const __m512d dk_n = _mm512_mul_pd(bc8(m.a), l1), dk_t = _mm512_mul_pd(bc8(m.b), l2);
+  const __m512d kappa = _mm512_add_pd(_mm512_add_pd(kappa0, dk_n), dk_t);
+  const __mmask8 decided = (pick_t | pick_s | pick_c) & lt(kappa0, one) & le(kappa, one);
+  const __mmask8 fallback = not8(elastic | decided);
+  const __m512d dup_n = _mm512_add_pd(l1, _mm512_mul_pd(bc8(P.tan_psi), l2));
+  const __m512d dup_t = _mm512_mul_pd(sign_t, l2);
+  const __m512d sigma_n = _mm512_sub_pd(sn_tr, _mm512_mul_pd(bc8(P.K_n), dup_n));
+  const __m512d tau_end = _mm512_sub_pd(tau, _mm512_mul_pd(Kt, l2));
+  const __m512d sigma_t = _mm512_mul_pd(sign_t, _mm512_mask_blend_pd(lt(tau_end, zero), tau_end, zero));
+  const __m512d dissipated =
+      _mm512_mul_pd(bc8(0.5), _mm512_add_pd(_mm512_mul_pd(_mm512_add_pd(sigma_n0, sigma_n), dup_n),
+                                           _mm512_mul_pd(_mm512_add_pd(sigma_t0, sigma_t), dup_t)));
+  const __mmask8 plastic = not8(elastic);
+  OctReturn out;
+  out.sigma_n = _mm512_mask_blend_pd(elastic, sigma_n, sn_tr);
+  out.sigma_t = _mm512_mask_blend_pd(elastic, sigma_t, st_tr);
+  out.kappa = _mm512_mask_blend_pd(elastic, kappa, kappa0);
+  out.dk_n = _mm512_maskz_mov_pd(plastic, dk_n);
+  out.dk_t = _mm512_maskz_mov_pd(plastic, dk_t);
+  out.dissipated = _mm512_maskz_mov_pd(plastic, dissipated);
+  out.fallback = fallback;
+  return out;
+}
 #endif
 
 } // namespace dem

@@ -1,6 +1,7 @@
 #include "libdem/solver/scene_run.hpp"
 
 #include "libdem/core/cli.hpp"
+#include "libdem/core/cpu_features.hpp"
 #include "libdem/core/error.hpp"
 #include "libdem/core/output.hpp"
 #include "libdem/solver/checkpoint.hpp"
@@ -240,8 +241,13 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   };
 
   const double dt_crit = s.critical_time_step();
-  std::printf("%s: %zu particles, %zu bonds, integrator %s\n", tool_name.c_str(), s.particle_count(),
-              s.bonds() ? s.bonds()->size() : std::size_t{0}, cfg.integrator.c_str());
+#if defined(DEM_HAVE_CPU_FEATURES)
+  const char* simd = simd_level_name(simd_level()); // the same bytes on every level; DEM_SIMD caps it
+#else
+  const char* simd = "portable";
+#endif
+  std::printf("%s: %zu particles, %zu bonds, integrator %s, SIMD %s\n", tool_name.c_str(), s.particle_count(),
+              s.bonds() ? s.bonds()->size() : std::size_t{0}, cfg.integrator.c_str(), simd);
   std::printf("%s: estimated critical time step of %s %.4g s (2/omega_max = %.4g s); dt = %.4g s; dt/dt_crit = %.4g\n",
               tool_name.c_str(), cfg.integrator.c_str(), dt_crit, s.oscillator_time_step(), s.time_step(),
               s.time_step() / dt_crit);

@@ -2,6 +2,7 @@
 // n_ip points, driven by prescribed poses; plus topology, resultants,
 // conservation, determinism and the checkpoint round trip.
 #include "bond_fixtures.hpp"
+#include "libdem/core/cpu_features.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -640,4 +641,56 @@ TEST_CASE("two bonds evaluated side by side (SIMD lanes) give the bits of one at
     REQUIRE(std::memcmp(&o3[1], &oR[0], sizeof(BondForce)) == 0);
   }
   CHECK(m3.census().yielding + m3.census().broken > 0); // the walk left the elastic range
+}
+
+TEST_CASE("the n_ip = 8 update gives the same bits on the baseline, AVX2 and AVX-512 paths", "[bonds][determinism]") {
+  // The yielded update for n_ip = 8 exists three times (two-lane baseline,
+  // four-lane AVX2, eight-lane AVX-512 with the trial state in registers),
+  // chosen by the CPU. The same poses through one model per path, with a
+  // random walk that loads, holds (resting bonds), reloads and breaks
+  // bonds: forces, energies and the saved state must be the same bytes.
+  const ParticleMesh mesh = square_grid(6, 5, a);
+  BondConfig cfg = paper_bonds(8);
+  cfg.interface.scatter = 0.2;
+  const SimdLevel levels[3] = {SimdLevel::baseline, SimdLevel::avx2, SimdLevel::avx512};
+  std::vector<InterfaceBondModel> models;
+  for (int k = 0; k < 3; ++k) models.emplace_back(mesh, cfg, 11);
+  std::vector<std::vector<BondForce>> out(3, std::vector<BondForce>(models[0].size()));
+  Poses pose(mesh);
+  std::mt19937_64 rng(12);
+  const SimdLevel before = simd_level();
+  std::size_t max_resting = 0;
+  for (int step = 0; step < 600; ++step) {
+    const bool hold = step >= 200 && step < 300; // small jitter only: yielded bonds rest
+    const double amp = hold ? 0.02 : step < 200 ? 1.0 : 4.0; // then tear it apart
+    for (std::size_t p = 0; p < pose.x.size(); ++p) {
+      pose.x[p] += amp * (unit_interval(rng()) - 0.4) * 1e-6 * static_cast<double>(p % 4);
+      pose.y[p] += amp * (unit_interval(rng()) - 0.5) * 1e-6;
+      pose.theta[p] += amp * (unit_interval(rng()) - 0.5) * 1e-4;
+    }
+    for (int k = 0; k < 3; ++k) {
+      set_simd_limit(levels[k]);
+      models[k].update(pose.view(), out[k]);
+    }
+    for (int k = 1; k < 3; ++k) {
+      INFO("step " << step << ", path " << simd_level_name(levels[k]));
+      REQUIRE(std::memcmp(out[0].data(), out[k].data(), out[0].size() * sizeof(BondForce)) == 0);
+      REQUIRE(models[k].elastic_energy() == models[0].elastic_energy());
+      REQUIRE(models[k].dissipated_energy() == models[0].dissipated_energy());
+    }
+    max_resting = std::max(max_resting, models[0].resting_count());
+  }
+  set_simd_limit(levels[2]);
+  const bool wide = simd_level() == SimdLevel::avx512;
+  set_simd_limit(before);
+  std::string s[3];
+  for (int k = 0; k < 3; ++k) models[k].save_state(s[k]);
+  CHECK(s[1] == s[0]);
+  CHECK(s[2] == s[0]);
+  // The walk reached every branch: yielding, resting and detached bonds.
+  const BondCensus c = models[0].census();
+  CHECK(c.yielding > 0);
+  CHECK(c.broken > 0);
+  CHECK(max_resting > 0);
+  if (!wide) WARN("no AVX-512F/DQ on this CPU: only the baseline and AVX2 paths were compared");
 }

@@ -202,3 +202,60 @@ TEST_CASE("the four-lane (AVX) return mapping gives the two-lane one's bits", "[
   CHECK(handed_on > 1000); // the hand-on was compared too
 }
 #endif
+
+#if defined(DEM_LAW_OCT)
+namespace {
+// Eight trial states through return_map_oct and, four by four, through
+// return_map_quad (the two AVX paths of the n_ip = 8 update).
+[[gnu::target("avx512f,avx512dq")]] bool oct_matches_quads(const SofteningReturn& P, const std::array<Trial, 8>& t,
+                                                            unsigned& fallback) {
+  double sn0[8], st0[8], k0[8], sn[8], st[8];
+  for (int j = 0; j < 8; ++j) {
+    sn0[j] = t[j].sn0;
+    st0[j] = t[j].st0;
+    k0[j] = t[j].kappa0;
+    sn[j] = t[j].sn;
+    st[j] = t[j].st;
+  }
+  const OctReturn o = return_map_oct(P, _mm512_loadu_pd(sn0), _mm512_loadu_pd(st0), _mm512_loadu_pd(k0),
+                                     _mm512_loadu_pd(sn), _mm512_loadu_pd(st));
+  fallback = o.fallback;
+  bool same = true;
+  for (int h = 0; h < 2; ++h) {
+    const QuadReturn q = return_map_quad(P, _mm256_loadu_pd(sn0 + 4 * h), _mm256_loadu_pd(st0 + 4 * h),
+                                         _mm256_loadu_pd(k0 + 4 * h), _mm256_loadu_pd(sn + 4 * h),
+                                         _mm256_loadu_pd(st + 4 * h));
+    same = same && ((o.fallback >> (4 * h)) & 15u) == q.fallback;
+    for (int j = 0; j < 4; ++j) {
+      if ((q.fallback >> j) & 1u) continue;
+      const int k = 4 * h + j;
+      same = same && same_bits(o.sigma_n[k], q.sigma_n[j]) && same_bits(o.sigma_t[k], q.sigma_t[j]) &&
+             same_bits(o.kappa[k], q.kappa[j]) && same_bits(o.dk_n[k], q.dk_n[j]) && same_bits(o.dk_t[k], q.dk_t[j]) &&
+             same_bits(o.dissipated[k], q.dissipated[j]);
+    }
+  }
+  return same;
+}
+} // namespace
+
+TEST_CASE("the eight-lane (AVX-512) return mapping gives the four-lane one's bits", "[bonds][point]") {
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq")) {
+    WARN("no AVX-512F/DQ on this CPU: the eight-lane return is not used here");
+    return;
+  }
+  const ParticleMesh mesh = square_grid(2, 1, 0.01);
+  InterfaceLaw L = InterfaceBondModel(mesh, paper_bonds(1), 1).law(0);
+  L.tan_psi = std::tan(10.0 * 3.14159265358979323846 / 180.0);
+  const SofteningReturn P = softening_return(L);
+  std::mt19937_64 rng(6);
+  std::size_t handed_on = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::array<Trial, 8> t;
+    for (Trial& x : t) x = random_trial(L, rng);
+    unsigned fallback = 0;
+    REQUIRE(oct_matches_quads(P, t, fallback));
+    handed_on += static_cast<std::size_t>(std::popcount(fallback));
+  }
+  CHECK(handed_on > 1000); // the hand-on was compared too
+}
+#endif
