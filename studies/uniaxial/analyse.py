@@ -290,8 +290,80 @@ def rate_check(out, summary, grid):
                                                            base['peak'], worst, '%.0f' % (at * 1e6) if at else '-'))
 
 
+def ensemble(out, max_seeds=50):
+    """Seed ensemble of the tension plates (run_ensemble.sh: OUT/ensemble/tension_40x<h>_s<k>).
+    Per height the seed-mean stress–Δw curve (column gauges, each run from its peak on, on the Δw
+    range every run of the ensemble reaches); the largest spread between the heights' mean curves,
+    in units of the mean peak, against the spread of single realisations (one seed per height);
+    the crack count per run (columns with a second crack, crack_width_columns_all) and the band
+    of the crack across the width (range of the chosen gauges' centres)."""
+    base = os.path.join(out, 'ensemble')
+    runs = {}
+    for hgt in HEIGHTS:
+        for k in range(1, max_seeds + 1):
+            d = os.path.join(base, 'tension_40x%d_s%d' % (hgt, k))
+            if not os.path.exists(d + '/status.txt'):
+                continue
+            h = history(d + '/history.csv')
+            s = h['stress']
+            ip = max(range(len(s)), key=lambda i: s[i])
+            chosen, w = crack_width_columns(h)
+            if w is None:
+                continue
+            picked, _ = crack_width_columns_all(h, CRACK_THRESHOLD)
+            runs.setdefault(hgt, []).append(dict(seed=k, peak=s[ip], w=w[ip:], s=s[ip:], chosen=chosen,
+                                                 two=sum(1 for p in picked if len(p) > 1)))
+    if not runs:
+        print('\n## Seed ensemble: no runs under %s' % base)
+        return None
+    print('\n## Seed ensemble (run_ensemble.sh; column gauges, inelastic)')
+    print('plate | seeds | peak mean [MPa] | peak CV [%] | runs with a column crossed by two cracks | '
+          'crack band across the width, median over the runs [gauge steps]')
+    for hgt, rs in runs.items():
+        pk = [r['peak'] for r in rs]
+        m = sum(pk) / len(pk)
+        cv = math.sqrt(sum((x - m) ** 2 for x in pk) / (len(pk) - 1)) / m if len(pk) > 1 else 0.0
+        bands = sorted(max(r['chosen']) - min(r['chosen']) for r in rs)
+        print('40x%d | %d | %.4f | %.1f | %d | %d' % (hgt, len(rs), m / 1e6, 100 * cv,
+                                                   sum(1 for r in rs if r['two'] > 0), bands[len(bands) // 2]))
+    allpk = [r['peak'] for rs in runs.values() for r in rs]
+    scale = sum(allpk) / len(allpk)
+    reach = min(max(r['w']) for rs in runs.values() for r in rs)
+    grid = [k * 1e-6 for k in range(5, int(reach * 1e6) + 1)]
+    means = []
+    for hgt, rs in runs.items():
+        ys = []
+        for wq in grid:
+            v = [interp(r['w'], r['s'], wq) for r in rs]
+            ys.append(sum(v) / len(v) if all(y is not None for y in v) else None)
+        pts = [(wq, y) for wq, y in zip(grid, ys) if y is not None]
+        means.append(([q for q, _ in pts], [y for _, y in pts]))
+    worst, at = max_difference(means, grid, scale)
+    print('Δw range 5 … %.0f µm (reached by every run), 1 µm steps; mean peak %.4f MPa' % (reach * 1e6, scale / 1e6))
+    print('seed-mean curves of the %d heights: max spread %.3f σ_peak (at %s µm)' % (
+        len(means), worst, '%.0f' % (at * 1e6) if at else '-'))
+    # The spread grows towards the end of the range, where the first runs approach their stop at
+    # 10 % of the peak: the same on the first 60 / 80 / 90 % of the range.
+    for frac in (0.6, 0.8, 0.9):
+        sub = [wq for wq in grid if wq <= frac * reach]
+        ws, wa = max_difference(means, sub, scale)
+        print('  on 5 … %.0f µm: %.3f σ_peak (at %s µm)' % (frac * reach * 1e6, ws, '%.0f' % (wa * 1e6) if wa else '-'))
+    seeds = sorted(set.intersection(*[set(r['seed'] for r in rs) for rs in runs.values()]))
+    singles = []
+    for k in seeds:
+        curves = [(r['w'], r['s']) for rs in runs.values() for r in rs if r['seed'] == k]
+        singles.append((max_difference(curves, grid, scale)[0], k))
+    if singles:
+        print('single realisations (the six plates of one seed): max spread %s σ_peak (seed: %s)' % (
+            ', '.join('%.3f' % v for v, _ in singles), ', '.join(str(k) for _, k in singles)))
+    return worst
+
+
 if __name__ == '__main__':
-    main(sys.argv[1] if len(sys.argv) > 1 else 'out/uniaxial')
+    if '--ensemble' in sys.argv:
+        ensemble([a for a in sys.argv[1:] if a != '--ensemble'][0] if len(sys.argv) > 2 else 'out/uniaxial')
+    else:
+        main(sys.argv[1] if len(sys.argv) > 1 else 'out/uniaxial')
 
 
 def figures(out):
