@@ -1,6 +1,9 @@
 # Paper §5.2 compression ensemble, sample 1 of 7: 75 × 75 cm², 5501 particles,
 # 46 macro particles, aggregate area fraction 0.525 (paper: 2896 aggregate /
-# 2605 matrix particles). The seven samples differ only in their seeds.
+# 2605 matrix particles). As in the paper (§5.2.1: "the only difference ... is the
+# starting number of the random number generator for the generation of the
+# underlying particle mesh") the seven samples share one overlay (seed 1: the same
+# macro particles, scale and rotations) and differ only in the mesh seed.
 # Mesh: dem-mesh --config configs/mesh/plate_75x75.yaml
 # Run:  dem-microstructure --config configs/micro/compression_s1.yaml
 input:
@@ -8,7 +11,7 @@ input:
 output:
   mesh: ../../out/micro/compression_s1.vtp
   summary: ../../out/micro/compression_s1.summary.yaml
-seed: 1
+seed: 1              # the overlay's seed, the same for all seven samples
 method: overlay
 inside_test: majority
 aggregate_pairs: interface

@@ -51,7 +51,9 @@
 // (return_map_pair; four with AVX2, return_map_quad, for n_ip = 8), with
 // return_map for the few lanes these hand on (κ0 = 1, κ reaching 1). For
 // n_ip = 8 the update is compiled with the point count known (unrolled
-// loops). The shares κ_n, κ_t are summed per bond (they only feed the mode
+// loops), and on a CPU with AVX-512 all eight points sit in one register
+// from the trial state to the sums (update_yielding_avx512); every path
+// gives the same bits. The shares κ_n, κ_t are summed per bond (they only feed the mode
 // of export_bonds), u^p is derived for output (u^p = u − σ/K), the elastic
 // energy is summed in the same loop.
 //

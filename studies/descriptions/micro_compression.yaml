@@ -1,7 +1,10 @@
 # §5.2.1 compression of the microstructure sample (paper Fig. 10a, 11): 75 × 75 cm²,
 # 5501 particles, 46 macro particles, aggregate fraction 0.525, seven samples that
-# differ only in their random seeds (mesh and overlay), §5 parameters,
-# unrestricted platens. Quick variant: 20 × 20 cm² (400 particles), 6 macro particles:
+# differ only in the seed of the underlying particle mesh (the paper: "the only
+# difference between these simulation sets is the starting number of the random
+# number generator for the generation of the underlying particle mesh"): one overlay
+# (micro seed 1) and one run seed for all seven. §5 parameters, unrestricted platens,
+# 0.025 1/s (0.05 1/s is not quasi-static at full size, docs/microstructure.md). Quick variant: 20 × 20 cm² (400 particles), 6 macro particles:
 # a pipeline check only — it cannot reach the peak (the §5 bonds need ≈ 1 mm of slip to
 # detach in shear, the 20 cm sample is shortened by 1.2 mm at ε = 6e-3; docs/microstructure.md).
 study: micro_compression
@@ -14,7 +17,7 @@ defaults:
   solve:
     base: [configs/tests/compression_40x40_unrestricted.yaml, configs/materials/paper-s5-microstructure.yaml]
     set: {integrator.scheme: verlet, time.dt: 0.0, time.dt_fraction: 0.5, contact.friction: 0.0,
-          uniaxial.stop_strain: -6.0e-3, time.end: 0.15}   # μ = 0 (§5.2.1)
+          uniaxial.stop_strain: -6.0e-3, uniaxial.strain_rate: 0.025, time.end: 0.3}   # μ = 0 (§5.2.1)
   quick:
     solve: {uniaxial.strain_rate: 1.0, uniaxial.ramp_time: 5.0e-4, uniaxial.stop_strain: -6.0e-3, time.end: 0.008}
 post:
@@ -50,9 +53,9 @@ specimens:
     quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
 runs:
   s1: {specimen: s1, label: "sim*1", solve: {set: {run.seed: 1}}}
-  s2: {specimen: s2, label: "sim*2", solve: {set: {run.seed: 2}}}
-  s3: {specimen: s3, label: "sim*3", solve: {set: {run.seed: 3}}}
-  s4: {specimen: s4, label: "sim*4", solve: {set: {run.seed: 4}}}
-  s5: {specimen: s5, label: "sim*5", solve: {set: {run.seed: 5}}}
-  s6: {specimen: s6, label: "sim*6", solve: {set: {run.seed: 6}}}
-  s7: {specimen: s7, label: "sim*7", solve: {set: {run.seed: 7}}}
+  s2: {specimen: s2, label: "sim*2", solve: {set: {run.seed: 1}}}
+  s3: {specimen: s3, label: "sim*3", solve: {set: {run.seed: 1}}}
+  s4: {specimen: s4, label: "sim*4", solve: {set: {run.seed: 1}}}
+  s5: {specimen: s5, label: "sim*5", solve: {set: {run.seed: 1}}}
+  s6: {specimen: s6, label: "sim*6", solve: {set: {run.seed: 1}}}
+  s7: {specimen: s7, label: "sim*7", solve: {set: {run.seed: 1}}}
