@@ -297,10 +297,14 @@ DEM_HOT_INLINE EdgeState<T> edge_state(const EdgeInput<T>& g) {
   e.un = -(dly + ry - g.mmy); // p points into the master: opening is −p
   e.dt = g.h * (cD - 1.0);
   e.dn = -g.h * sD;
-  e.amx = g.mmx;
-  e.amy = g.mmy;
-  e.asx = g.mmx - dlx;
-  e.asy = g.mmy - dly;
+  // Both forces act at the slave's material midpoint (master arm mid_master +
+  // ū, slave arm R(Δθ)·mid_slave): with ū measured in the rotating master
+  // frame this makes the resultant work-conjugate to ū (else a bond held at
+  // a large ū or Δθ does work that its σ·u̇ does not book).
+  e.amx = g.mmx + e.ut;
+  e.amy = g.mmy - e.un;
+  e.asx = rx;
+  e.asy = ry;
   return e;
 }
 
@@ -335,14 +339,23 @@ DEM_HOT_INLINE Resultant<T> resultant_of(const EdgeState<T>& e, T f_t, T f_p, T 
   return r;
 }
 
+// The couple conjugate to Δ = h (cos Δθ − 1, −sin Δθ) (finite rotation):
+// d/dΔθ of Σ w ½ξ_k (σ_n,k Δ_n + σ_t,k Δ_t) gives −h (X_n cos Δθ + X_t sin Δθ),
+// X = Σ w ½ξ_k σ_k; couple_n = −h X_n, couple_t = −h X_t.
+template <class T>
+DEM_HOT_INLINE T conjugate_couple(const EdgeState<T>& e, T h, T couple_n, T couple_t) {
+  return (1.0 + e.dt / h) * couple_n - (e.dn / h) * couple_t;
+}
+
 // σ(ξ) = K (ū + ξ Δ/2), Δ = u_B − u_A. Summed over the points with weight
 // h/n_ip: ΣF = h K ū (Σ ξ_k = 0) and Σ ξ_k F_k = h ⟨ξ²⟩ K Δ/2; the lever of
 // point k about the midpoint is ξ_k (h/2) t, so the couple is
 // (h/2) (Σ ξ_k F_k)_p with F_p = −h σ_n.
 template <class T>
 DEM_HOT_INLINE Resultant<T> closed_form_resultant(const EdgeInput<T>& g, const EdgeState<T>& e, double xi2_mean) {
-  const T couple = -0.25 * g.h * g.h * g.K_n * e.dn * xi2_mean;
-  return resultant_of(e, g.h * g.K_t * e.ut, -g.h * g.K_n * e.un, couple);
+  const T couple_n = -0.25 * g.h * g.h * g.K_n * e.dn * xi2_mean;
+  const T couple_t = -0.25 * g.h * g.h * g.K_t * e.dt * xi2_mean;
+  return resultant_of(e, g.h * g.K_t * e.ut, -g.h * g.K_n * e.un, conjugate_couple(e, g.h, couple_n, couple_t));
 }
 
 // Elastic energy of a never-yielded interface (J/m) from its mean relative
@@ -360,7 +373,7 @@ struct RestingRef {
 };
 template <class T>
 struct RestingSumsOf {
-  T sn, st, xsn, sn2, st2;
+  T sn, st, xsn, xst, sn2, st2;
 };
 // Σσ_n,k etc. at σ_k = σ_k,ref + K (D + x_k E), x_k = ½ξ_k, from the sums at
 // the reference: Σσ = S + K (n D + Σx E), Σxσ = X + K (Σx D + Σx² E),
@@ -372,6 +385,7 @@ DEM_HOT_INLINE RestingSumsOf<T> resting_sums_of(const RestingRef<T>& r, T K_n, T
   s.sn = r.S_n + K_n * (n * Dn + sx * En);
   s.st = r.S_t + K_t * (n * Dt + sx * Et);
   s.xsn = r.X_n + K_n * (sx * Dn + sxx * En);
+  s.xst = r.X_t + K_t * (sx * Dt + sxx * Et);
   s.sn2 = r.Q_n + 2.0 * K_n * (Dn * r.S_n + En * r.X_n) + K_n * K_n * (n * Dn * Dn + 2.0 * Dn * En * sx + En * En * sxx);
   s.st2 = r.Q_t + 2.0 * K_t * (Dt * r.S_t + Et * r.X_t) + K_t * K_t * (n * Dt * Dt + 2.0 * Dt * Et * sx + Et * Et * sxx);
   return s;
@@ -411,10 +425,11 @@ DEM_HOT_INLINE InterfaceBondModel::EdgeKinematics InterfaceBondModel::kinematics
   return e;
 }
 
-BondForce InterfaceBondModel::resultant(const EdgeKinematics& e, double f_t, double f_p, double couple) const {
+BondForce InterfaceBondModel::resultant(const EdgeKinematics& e, double f_t, double f_p, double couple_n,
+                                       double couple_t, double h) const {
   const EdgeState<double> s{e.t.x, e.t.y, e.p.x, e.p.y, e.un, e.ut, e.dn, e.dt,
                             e.arm_master.x, e.arm_master.y, e.arm_slave.x, e.arm_slave.y};
-  const Resultant<double> r = resultant_of(s, f_t, f_p, couple);
+  const Resultant<double> r = resultant_of(s, f_t, f_p, conjugate_couple(s, h, couple_n, couple_t));
   BondForce out;
   out.force_on_slave = {r.fx, r.fy};
   out.moment_on_master = r.mm;
@@ -663,7 +678,7 @@ DEM_HOT_INLINE static void resting_lanes(const EdgeInput<T>& in, const EdgeState
   const RestingSumsOf<T> q = resting_sums_of(r, in.K_n, in.K_t, Dn, Dt, En, Et, n, sx, sxx);
   const T w = in.h / n; // tributary length, Eq. (19)
   energy = 0.5 * w * (q.sn2 / in.K_n + q.st2 / in.K_t); // yielded_energy's expression
-  res = resultant_of(e, w * q.st, -w * q.sn, -in.h * w * q.xsn);
+  res = resultant_of(e, w * q.st, -w * q.sn, conjugate_couple(e, in.h, -in.h * w * q.xsn, -in.h * w * q.xst));
 }
 
 DEM_HOT_INLINE bool InterfaceBondModel::resting_step(std::size_t b, BondForce& out, double& elastic) {
@@ -897,8 +912,8 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
   const Lanes Kn{g.K_n, g.K_n}, Kt{g.K_t, g.K_t}, smn{g.sigma_n_max, g.sigma_n_max},
       smt{g.sigma_t_max, g.sigma_t_max}, zero{0.0, 0.0};
   const Lanes vdun{dun, dun}, vdut{dut, dut}, vddn{ddn, ddn}, vddt{ddt, ddt};
-  Lanes s_sn = zero, s_st = zero, s_xsn = zero, s_sn2 = zero, s_st2 = zero;
-  double r_sn = 0.0, r_st = 0.0, r_xsn = 0.0, r_sn2 = 0.0, r_st2 = 0.0; // odd n_ip: the last point
+  Lanes s_sn = zero, s_st = zero, s_xsn = zero, s_xst = zero, s_sn2 = zero, s_st2 = zero;
+  double r_sn = 0.0, r_st = 0.0, r_xsn = 0.0, r_xst = 0.0, r_sn2 = 0.0, r_st2 = 0.0; // odd n_ip: the last point
   double plastic_work = 0.0; // Σ over points, J/m² (times w below)
   // A bond detaches in the step in which its last point reaches κ = 1
   // (before, one point had κ < 1): only then are the κ scanned.
@@ -922,7 +937,7 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
     // operations in the same order as pass 3): if no point of the chunk
     // violates f1 or f2 the trial state is the final one and pass 3 is
     // skipped, with the same bits.
-    Lanes q_sn = s_sn, q_st = s_st, q_xsn = s_xsn, q_sn2 = s_sn2, q_st2 = s_st2;
+    Lanes q_sn = s_sn, q_st = s_st, q_xsn = s_xsn, q_xst = s_xst, q_sn2 = s_sn2, q_st2 = s_st2;
     std::size_t k = c0;
     for (; k + 1 < c1; k += 2) {
       const Lanes x = load2(xi_half + k);
@@ -940,6 +955,7 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
       q_sn += snt;
       q_st += stt;
       q_xsn += x * snt;
+      q_xst += x * stt;
       q_sn2 += snt * snt;
       q_st2 += stt * stt;
     }
@@ -961,12 +977,14 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
       s_sn = q_sn;
       s_st = q_st;
       s_xsn = q_xsn;
+      s_xst = q_xst;
       s_sn2 = q_sn2;
       s_st2 = q_st2;
       if (k < c1) {
         r_sn = sn[k];
         r_st = st[k];
         r_xsn = xi_half[k] * sn[k];
+        r_xst = xi_half[k] * st[k];
         r_sn2 = sn[k] * sn[k];
         r_st2 = st[k] * st[k];
       }
@@ -997,6 +1015,7 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
       s_sn += snk;
       s_st += stk;
       s_xsn += x * snk;
+      s_xst += x * stk;
       s_sn2 += snk * snk;
       s_st2 += stk * stk;
     }
@@ -1004,12 +1023,13 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
       r_sn = sn[k];
       r_st = st[k];
       r_xsn = xi_half[k] * sn[k];
+      r_xst = xi_half[k] * st[k];
       r_sn2 = sn[k] * sn[k];
       r_st2 = st[k] * st[k];
     }
   }
   const double sum_sn = s_sn[0] + s_sn[1] + r_sn, sum_st = s_st[0] + s_st[1] + r_st;
-  const double sum_xsn = s_xsn[0] + s_xsn[1] + r_xsn;
+  const double sum_xsn = s_xsn[0] + s_xsn[1] + r_xsn, sum_xst = s_xst[0] + s_xst[1] + r_xst;
   const double w = g.h / static_cast<double>(n); // tributary length, Eq. (19)
   const double elastic = yielded_energy(w, g.K_n, g.K_t, s_sn2[0] + s_sn2[1] + r_sn2, s_st2[0] + s_st2[1] + r_st2);
   const double dissipated_now = w * plastic_work;
@@ -1028,9 +1048,10 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
     ++detached;
     return 0.0;
   }
-  // F_k on the master = w (σ_n n + σ_t t) with n = −p; lever ξ_k (h/2) t, so
-  // the couple is Σ ξ_k (h/2)(−w σ_n,k) = −h w Σ ½ξ_k σ_n,k.
-  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn);
+  // F on the master = w Σ(σ_n n + σ_t t) with n = −p; the couple conjugate to
+  // the relative rotation from −h w Σ ½ξ_k σ_n,k and −h w Σ ½ξ_k σ_t,k
+  // (conjugate_couple; at small rotations the first alone).
+  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn, -g.h * w * sum_xst, g.h);
   if (!any_returned && resting_path_) enter_resting(b);
   return elastic;
 }
@@ -1148,7 +1169,8 @@ namespace {
     ++detached;
     return 0.0;
   }
-  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn);
+  const double sum_xst = pairwise_sum(_mm512_mul_pd(x, s_t));
+  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn, -g.h * w * sum_xst, g.h);
   if (violating == 0 && resting_path_) enter_resting(b);
   return elastic;
 }

@@ -22,15 +22,23 @@
 // Eq. (19), so the stepwise-constant stress integrates exactly over the edge
 // for uniform fields; increments Δu = u − u_last go to the law.
 //
-// Resultants (Eq. 5). Point k carries the force F_k = (σ_n n + σ_t t)·h/n_ip
-// on the master (the slave pulls it) and −F_k on the slave, both applied at
-// the point's current position on the master's edge x_k. So the master gets
-// Σ F_k and Σ (x_k − c_m) × F_k; the slave −Σ F_k and Σ (x_k − c_s) × (−F_k).
-// The paper's "force and moment with the same absolute values" on the slave
-// cannot hold literally when the two centres are apart: with the force
-// transferred to the slave's centre the moment differs by (c_m − c_s) × ΣF_k,
-// and only this choice makes the pair's total moment about any point vanish
-// (angular momentum is conserved).
+// Resultants (Eq. 5), work-conjugate to the kinematics. The points' forces
+// F_k = (σ_n n + σ_t t)·h/n_ip sum to F (the slave pulls the master), which
+// acts on both particles at the slave's material edge midpoint (the master's
+// arm is mid_master + ū): ū is measured in the frame that turns with the
+// master, and its rate there is the relative velocity of the two bodies at
+// that point, so F·dū is the work. The couple is the force conjugate to the
+// relative rotation Δθ through the finite-rotation end-point difference
+// Δ = h (cos Δθ − 1, −sin Δθ) (n, t components … see edge_state):
+// M = −h (X_n cos Δθ + X_t sin Δθ), X = Σ (h/n_ip) ½ξ_k σ_k; the master gets
+// arm × F + M, the slave the opposite. The pair's total force and moment
+// vanish (angular momentum is conserved), and the power of the resultants is
+// minus the rate of the interface's stored plus dissipated energy also at
+// large rotations (with the small-rotation couple −h X_n and both forces at
+// the master's midpoint, an interface hinged at 90° did work on its particles
+// and spun one of them up: docs/bonds.md "Resultants"). The paper's "force and
+// moment with the same absolute values" on the slave cannot hold literally
+// when the two centres are apart (the moments differ by the lever of F).
 //
 // Fast path. A never-yielded interface has σ = K u at every point, linear in
 // ξ; f1 and f2 are convex in ξ, so if both hold at the end points they hold
@@ -242,7 +250,7 @@ private:
   std::size_t history_doubles() const { return 3 * n_ip_ * size(); }
   double bond_elastic_energy(std::size_t b) const;
   void recompute_elastic_total(); // block and total sums from the per-bond state
-  BondForce resultant(const EdgeKinematics& e, double f_t, double f_p, double couple) const;
+  BondForce resultant(const EdgeKinematics& e, double f_t, double f_p, double couple_n, double couple_t, double h) const;
   // Hash of the set-up (geometry, laws, n_ip), computed once by the
   // constructor; a checkpoint of another set-up is refused with it.
   std::uint64_t setup_fingerprint() const { return setup_fingerprint_; }

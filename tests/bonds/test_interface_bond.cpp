@@ -694,3 +694,61 @@ TEST_CASE("the n_ip = 8 update gives the same bits on the baseline, AVX2 and AVX
   CHECK(max_resting > 0);
   if (!wide) WARN("no AVX-512F/DQ on this CPU: only the baseline and AVX2 paths were compared");
 }
+
+TEST_CASE("the resultants are work-conjugate at large rotations: the work on an interface is its energy",
+          "[bonds][energy]") {
+  // A pair whose slave turns by 1.2 rad about the lower end of the common
+  // edge (a hinge) while sliding off it, the whole pair turning and moving:
+  // the work the particles do on the interface, ∫ −(F·dx + M dθ) over both
+  // (trapezoidal, 4000 steps), must equal its stored energy. Elastic (huge
+  // strengths), through the closed-form path and through the point path.
+  // With both forces at the master's edge midpoint and the small-rotation
+  // couple −h Σ w ½ξ σ_n the interface did work on the pair (it spun up a
+  // particle of the §5 compression by 7,800 rad/s).
+  for (const bool closed_form : {true, false}) {
+    INFO("closed-form path " << closed_form);
+    const ParticleMesh mesh = square_grid(2, 1, a);
+    BondConfig cfg = paper_bonds(8);
+    cfg.interface.sigma_n_max = cfg.interface.sigma_t_max = 1e15;
+    cfg.interface.G_fn = cfg.interface.G_ft = 1e30;
+    cfg.interface.closed_form_elastic = closed_form;
+    InterfaceBondModel model(mesh, cfg, 1);
+    REQUIRE(model.size() == 1);
+    Poses pose(mesh);
+    const Vec2 cm0{pose.x[0], pose.y[0]}, cs0{pose.x[1], pose.y[1]};
+    const Vec2 hinge{a, 0.0};
+    const auto place = [&](double s) {
+      const double alpha = 0.6 * s, beta = 1.2 * s;
+      const Vec2 rel = hinge + rotate(cs0 - hinge, std::cos(beta), std::sin(beta)) + Vec2{2e-4 * s, 1e-4 * s};
+      const Vec2 cm = cm0 + Vec2{1e-3 * s, -5e-4 * s};
+      const Vec2 cs = cm + rotate(rel - cm0, std::cos(alpha), std::sin(alpha));
+      pose.x[0] = cm.x, pose.y[0] = cm.y, pose.theta[0] = alpha;
+      pose.x[1] = cs.x, pose.y[1] = cs.y, pose.theta[1] = alpha + beta;
+    };
+    std::vector<BondForce> out(1);
+    place(0.0);
+    model.update(pose.view(), out);
+    BondForce last = out[0];
+    double work = 0.0, scale = 0.0;
+    constexpr int steps = 4000;
+    for (int i = 1; i <= steps; ++i) {
+      const Poses before = pose;
+      place(static_cast<double>(i) / steps);
+      model.update(pose.view(), out);
+      const BondForce& f = out[0];
+      const Vec2 Fs = 0.5 * (last.force_on_slave + f.force_on_slave);
+      const double Ms = 0.5 * (last.moment_on_slave + f.moment_on_slave);
+      const double Mm = 0.5 * (last.moment_on_master + f.moment_on_master);
+      const double dW = -(Fs.x * (pose.x[1] - before.x[1]) + Fs.y * (pose.y[1] - before.y[1]) +
+                          Ms * (pose.theta[1] - before.theta[1]) - Fs.x * (pose.x[0] - before.x[0]) -
+                          Fs.y * (pose.y[0] - before.y[0]) + Mm * (pose.theta[0] - before.theta[0]));
+      work += dW;
+      scale += std::abs(dW);
+      last = f;
+    }
+    REQUIRE(model.census().broken == 0);
+    const double energy = model.elastic_energy() + model.dissipated_energy();
+    CHECK(energy > 0.0);
+    CHECK(std::abs(work - energy) <= 1e-6 * scale);
+  }
+}
