@@ -272,6 +272,7 @@ struct EdgeState {
   T un, ut, dn, dt; // ū (opening positive) and u_B − u_A
   T amx, amy;       // master arm: edge midpoint − master centre, local
   T asx, asy;       // slave arm: edge midpoint − slave centre, local
+  T c, s;           // cos, sin of the relative rotation Δθ = θs − θm
 };
 
 template <class T>
@@ -305,6 +306,8 @@ DEM_HOT_INLINE EdgeState<T> edge_state(const EdgeInput<T>& g) {
   e.amy = g.mmy - e.un;
   e.asx = rx;
   e.asy = ry;
+  e.c = cD;
+  e.s = sD;
   return e;
 }
 
@@ -343,8 +346,8 @@ DEM_HOT_INLINE Resultant<T> resultant_of(const EdgeState<T>& e, T f_t, T f_p, T 
 // d/dΔθ of Σ w ½ξ_k (σ_n,k Δ_n + σ_t,k Δ_t) gives −h (X_n cos Δθ + X_t sin Δθ),
 // X = Σ w ½ξ_k σ_k; couple_n = −h X_n, couple_t = −h X_t.
 template <class T>
-DEM_HOT_INLINE T conjugate_couple(const EdgeState<T>& e, T h, T couple_n, T couple_t) {
-  return (1.0 + e.dt / h) * couple_n - (e.dn / h) * couple_t;
+DEM_HOT_INLINE T conjugate_couple(const EdgeState<T>& e, T couple_n, T couple_t) {
+  return e.c * couple_n + e.s * couple_t;
 }
 
 // σ(ξ) = K (ū + ξ Δ/2), Δ = u_B − u_A. Summed over the points with weight
@@ -355,7 +358,7 @@ template <class T>
 DEM_HOT_INLINE Resultant<T> closed_form_resultant(const EdgeInput<T>& g, const EdgeState<T>& e, double xi2_mean) {
   const T couple_n = -0.25 * g.h * g.h * g.K_n * e.dn * xi2_mean;
   const T couple_t = -0.25 * g.h * g.h * g.K_t * e.dt * xi2_mean;
-  return resultant_of(e, g.h * g.K_t * e.ut, -g.h * g.K_n * e.un, conjugate_couple(e, g.h, couple_n, couple_t));
+  return resultant_of(e, g.h * g.K_t * e.ut, -g.h * g.K_n * e.un, conjugate_couple(e, couple_n, couple_t));
 }
 
 // Elastic energy of a never-yielded interface (J/m) from its mean relative
@@ -422,14 +425,16 @@ DEM_HOT_INLINE InterfaceBondModel::EdgeKinematics InterfaceBondModel::kinematics
   e.dt = s.dt;
   e.arm_master = {s.amx, s.amy};
   e.arm_slave = {s.asx, s.asy};
+  e.c = s.c;
+  e.s = s.s;
   return e;
 }
 
 BondForce InterfaceBondModel::resultant(const EdgeKinematics& e, double f_t, double f_p, double couple_n,
-                                       double couple_t, double h) const {
+                                       double couple_t) const {
   const EdgeState<double> s{e.t.x, e.t.y, e.p.x, e.p.y, e.un, e.ut, e.dn, e.dt,
-                            e.arm_master.x, e.arm_master.y, e.arm_slave.x, e.arm_slave.y};
-  const Resultant<double> r = resultant_of(s, f_t, f_p, conjugate_couple(s, h, couple_n, couple_t));
+                            e.arm_master.x, e.arm_master.y, e.arm_slave.x, e.arm_slave.y, e.c, e.s};
+  const Resultant<double> r = resultant_of(s, f_t, f_p, conjugate_couple(s, couple_n, couple_t));
   BondForce out;
   out.force_on_slave = {r.fx, r.fy};
   out.moment_on_master = r.mm;
@@ -678,7 +683,7 @@ DEM_HOT_INLINE static void resting_lanes(const EdgeInput<T>& in, const EdgeState
   const RestingSumsOf<T> q = resting_sums_of(r, in.K_n, in.K_t, Dn, Dt, En, Et, n, sx, sxx);
   const T w = in.h / n; // tributary length, Eq. (19)
   energy = 0.5 * w * (q.sn2 / in.K_n + q.st2 / in.K_t); // yielded_energy's expression
-  res = resultant_of(e, w * q.st, -w * q.sn, conjugate_couple(e, in.h, -in.h * w * q.xsn, -in.h * w * q.xst));
+  res = resultant_of(e, w * q.st, -w * q.sn, conjugate_couple(e, -in.h * w * q.xsn, -in.h * w * q.xst));
 }
 
 DEM_HOT_INLINE bool InterfaceBondModel::resting_step(std::size_t b, BondForce& out, double& elastic) {
@@ -1051,7 +1056,7 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
   // F on the master = w Σ(σ_n n + σ_t t) with n = −p; the couple conjugate to
   // the relative rotation from −h w Σ ½ξ_k σ_n,k and −h w Σ ½ξ_k σ_t,k
   // (conjugate_couple; at small rotations the first alone).
-  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn, -g.h * w * sum_xst, g.h);
+  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn, -g.h * w * sum_xst);
   if (!any_returned && resting_path_) enter_resting(b);
   return elastic;
 }
@@ -1170,7 +1175,7 @@ namespace {
     return 0.0;
   }
   const double sum_xst = pairwise_sum(_mm512_mul_pd(x, s_t));
-  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn, -g.h * w * sum_xst, g.h);
+  out = resultant(e, w * sum_st, -w * sum_sn, -g.h * w * sum_xsn, -g.h * w * sum_xst);
   if (violating == 0 && resting_path_) enter_resting(b);
   return elastic;
 }

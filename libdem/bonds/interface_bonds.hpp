@@ -181,6 +181,7 @@ private:
     double un, ut;           // mean relative displacement ū (u_n = −u_p: opening positive)
     double dn, dt;           // u_B − u_A
     Vec2 arm_master, arm_slave; // edge midpoint − centre, local (t, p) components
+    double c, s;             // cos, sin of the relative rotation θs − θm
   };
   EdgeKinematics kinematics(std::size_t b) const;
   // Closed-form path of a never-yielded bond: if its end points stay elastic,
@@ -250,7 +251,7 @@ private:
   std::size_t history_doubles() const { return 3 * n_ip_ * size(); }
   double bond_elastic_energy(std::size_t b) const;
   void recompute_elastic_total(); // block and total sums from the per-bond state
-  BondForce resultant(const EdgeKinematics& e, double f_t, double f_p, double couple_n, double couple_t, double h) const;
+  BondForce resultant(const EdgeKinematics& e, double f_t, double f_p, double couple_n, double couple_t) const;
   // Hash of the set-up (geometry, laws, n_ip), computed once by the
   // constructor; a checkpoint of another set-up is refused with it.
   std::uint64_t setup_fingerprint() const { return setup_fingerprint_; }

@@ -340,6 +340,10 @@ def ensemble(out, max_seeds=50):
         means.append(([q for q, _ in pts], [y for _, y in pts]))
     worst, at = max_difference(means, grid, scale)
     print('Δw range 5 … %.0f µm (reached by every run), 1 µm steps; mean peak %.4f MPa' % (reach * 1e6, scale / 1e6))
+    print('seed-mean σ/σ_peak at equal Δw: Δw [µm] | ' + ' | '.join('40x%d' % hh for hh in runs))
+    for wq in (20, 40, 60, 80, 100):
+        cells = [interp(w, y, wq * 1e-6) if w else None for w, y in means]
+        print('%d | %s' % (wq, ' | '.join('%.3f' % (c / scale) if c is not None else '-' for c in cells)))
     print('seed-mean curves of the %d heights: max spread %.3f σ_peak (at %s µm)' % (
         len(means), worst, '%.0f' % (at * 1e6) if at else '-'))
     # The spread grows towards the end of the range, where the first runs approach their stop at
