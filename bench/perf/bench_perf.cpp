@@ -14,7 +14,9 @@
 //                                   # (default 316: 1e3 … 1e5): µs per step per particle
 //   BENCH_PERF_SNAPSHOT=run/snapshots/step_0000100000.dsnap bench_perf CONFIG ...
 //                                   # profile from a saved state (e.g. after the peak; a Gear
-//                                   # snapshot is accepted by a Verlet config: first 3 derivatives)
+//                                   # snapshot is accepted by a Verlet config: first 3 derivatives;
+//                                   # the snapshot's time step is used, a note says so if it
+//                                   # differs from the config's; give the run's own overrides)
 //   BENCH_PERF_CPU=1 bench_perf CONFIG 1 ...
 //                                   # stages timed in the thread's CPU time, not wall
 //                                   # time (one thread on a loaded machine)
@@ -149,7 +151,13 @@ int main(int argc, char** argv) {
       // (integrator.hpp), so they are a valid Verlet state (benchmark only; a
       // run refuses the mismatch).
       if (cfg.integrator == "verlet" && state.text("integrator") != "verlet") state.put_text("integrator", "verlet");
+      const double dt_config = s->time_step();
       s->load_state(state);
+      // A snapshot carries its run's time step (a restart must continue with
+      // it), so time.dt / time.dt_fraction overrides do not apply here.
+      if (s->time_step() != dt_config)
+        std::fprintf(stderr, "bench_perf: %s: the snapshot's time step %.6g s replaces the config's %.6g s\n", snap,
+                     s->time_step(), dt_config);
     }
     const char* cpu_env = std::getenv("BENCH_PERF_CPU");
     const bool cpu_clock = cpu_env && std::string(cpu_env) == "1";
