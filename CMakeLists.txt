@@ -34,17 +34,11 @@ endif()
 # baseline and the "avx2" target have no FMA, so their code is unchanged by this.
 add_compile_options(-ffp-contract=off)
 
-# Tool version string baked into every output file's provenance.
+# Tool version string baked into every output file's provenance: written at
+# build time (cmake/write_version.cmake, target dem_version_header in
+# libdem/), not at configure time, so a build directory that is only rebuilt
+# after a commit still names the right revision.
 find_package(Git QUIET)
-set(DEM_GIT_REVISION "unknown")
-if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE DEM_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(NOT DEM_GIT_REVISION)
-    set(DEM_GIT_REVISION "unknown")
-  endif()
-endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -1,6 +1,13 @@
 # libdem: the solver library and the file formats it shares with the tools.
 # It depends on neither CGAL nor VTK.
-configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/libdem/core/version.hpp @ONLY)
+set(DEM_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/libdem/core/version.hpp)
+add_custom_target(dem_version_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/core/version.hpp.in
+          -DOUT=${DEM_VERSION_HEADER} -DPROJECT_VERSION=${PROJECT_VERSION} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${DEM_VERSION_HEADER}
+  COMMENT "git revision for the tool version"
+  VERBATIM)
 
 # dem_core: configuration, errors, outputs, geometry and the particle-mesh file.
 add_library(dem_core STATIC
@@ -13,6 +20,7 @@ add_library(dem_core STATIC
 )
 target_include_directories(dem_core PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dem_core PUBLIC yaml-cpp PRIVATE dem_warnings)
+add_dependencies(dem_core dem_version_header)
 
 # dem_analysis: curves, reference softening laws and CSV tables, shared by
 # dem-post, the studies and the benchmarks.
