@@ -24,6 +24,11 @@ function(dem_test_area area)
 endfunction()
 
 dem_test_area(core dem_core)
+add_test(NAME core:write_version
+         COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+                 -DIN=${PROJECT_SOURCE_DIR}/libdem/core/version.hpp.in -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tmp_write_version
+                 -DGIT_EXECUTABLE=${GIT_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/core/write_version_check.cmake)
+set_tests_properties(core:write_version PROPERTIES LABELS core)
 dem_test_area(analysis dem_analysis)
 
 # Files checked with VTK's own reader (the one ParaView uses).

@@ -537,6 +537,20 @@ HANDLERS = {"tension_size": tension_size, "compression_platens": compression_pla
             "beams_vs_interfaces": beams_vs_interfaces}
 
 
+def study_solvers(sdir):
+    """The dem-solve versions that wrote this study's runs, with the runs of each."""
+    by_version = {}
+    for v in sorted(glob.glob(os.path.join(sdir, "runs", "*", "versions_solve.txt"))):
+        with open(v, encoding="utf-8") as f:
+            text = f.read().strip()
+        by_version.setdefault(text, []).append(os.path.basename(os.path.dirname(v)))
+    if not by_version:
+        return "not recorded"
+    if len(by_version) == 1:
+        return "`%s`" % next(iter(by_version))
+    return "; ".join("`%s` (%s)" % (k, ", ".join(r)) for k, r in sorted(by_version.items()))
+
+
 def study(meta_path):
     with open(meta_path, encoding="utf-8") as f:
         meta = json.load(f)
@@ -546,7 +560,8 @@ def study(meta_path):
     body = HANDLERS[meta["report"]](meta, runs, os.path.join(sdir, "figures"))
     head = ["## %s" % meta["title"], "",
             "Variant **%s**: specimens %s; runs %s (outputs in `%s`)." % (
-                meta["variant"], ", ".join(sizes), ", ".join(r.name for r in runs), os.path.relpath(sdir)), ""]
+                meta["variant"], ", ".join(sizes), ", ".join(r.name for r in runs), os.path.relpath(sdir)), "",
+            "Solver of these runs: %s." % study_solvers(sdir), ""]
     text = "\n".join(head + body) + "\n"
     tmp = os.path.join(sdir, "report.md.tmp")
     with open(tmp, "w", encoding="utf-8") as f:

@@ -1,0 +1,43 @@
+# ctest core:write_version: cmake/write_version.cmake names the revision of the
+# tree at the time it runs (a fresh commit, then "+dirty" after an uncommitted
+# change of a tracked file, then "unknown" outside a git checkout).
+# -DSCRIPT=<cmake/write_version.cmake> -DIN=<version.hpp.in> -DWORK=<scratch dir> -DGIT_EXECUTABLE=<git>
+if(NOT GIT_EXECUTABLE)
+  message("git not found: nothing to check")
+  return()
+endif()
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}/repo")
+function(git)
+  execute_process(COMMAND "${GIT_EXECUTABLE}" -c user.name=t -c user.email=t@t ${ARGN} WORKING_DIRECTORY "${WORK}/repo"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "git ${ARGN} failed")
+  endif()
+  set(GIT_OUT "${out}" PARENT_SCOPE)
+endfunction()
+function(expect what)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -DSRC=${SRC_DIR} -DIN=${IN} -DOUT=${WORK}/version.hpp -DPROJECT_VERSION=1.2.3
+                  -DGIT_EXECUTABLE=${GIT_EXECUTABLE} -P ${SCRIPT} RESULT_VARIABLE rc)
+  file(READ "${WORK}/version.hpp" text)
+  if(NOT rc EQUAL 0 OR NOT text MATCHES "DEM_GIT_REVISION \"${what}\"")
+    message(FATAL_ERROR "expected revision '${what}', got:\n${text}")
+  endif()
+endfunction()
+set(SRC_DIR "${WORK}/repo")
+git(init -q)
+file(WRITE "${WORK}/repo/a.txt" "one\n")
+git(add a.txt)
+git(commit -q -m one)
+git(rev-parse --short=12 HEAD)
+expect("${GIT_OUT}")
+file(WRITE "${WORK}/repo/a.txt" "two\n")
+expect("${GIT_OUT}\\+dirty")
+git(commit -q -a -m two)
+git(rev-parse --short=12 HEAD)
+expect("${GIT_OUT}")
+file(WRITE "${WORK}/repo/untracked.txt" "new\n")
+expect("${GIT_OUT}") # untracked files do not make a tree dirty
+set(SRC_DIR "${WORK}/not_a_repo")
+file(MAKE_DIRECTORY "${SRC_DIR}")
+expect("unknown")
