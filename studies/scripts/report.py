@@ -420,6 +420,15 @@ def micro_compression(meta, runs, figs):
     peaks = [r.peak for r in runs]
     pm = sum(peaks) / len(peaks)
     cv = math.sqrt(sum((p - pm) ** 2 for p in peaks) / max(1, len(peaks) - 1)) / pm
+    # The same scatter before any seed peaks (docs/microstructure.md: the curves split after ε ≈ 2e-3).
+    early = [history.interpolate(r.strain, r.stress, [2.0e-3])[0] for r in runs]
+    early = [v for v in early if not math.isnan(v)]
+    early_txt = ""
+    if len(early) >= 2:
+        em = sum(early) / len(early)
+        ecv = math.sqrt(sum((v - em) ** 2 for v in early) / (len(early) - 1)) / em
+        early_txt = "; at ε = 2.0e-3: %.1f … %.1f MPa, coefficient of variation %.1f %%" % (
+            min(early) / 1e6, max(early) / 1e6, 100 * ecv)
     # Softening compared with the §4 model material (compression_platens, unrestricted), if that study ran.
     soft = [r.post_peak_strain_to(0.8) for r in runs]
     soft_rel = [d / r.peak_strain for d, r in zip(soft, runs) if d]
@@ -456,7 +465,8 @@ def micro_compression(meta, runs, figs):
             ("Softening less pronounced than with the §4 model material (§5.2.1)", "less steep", cmp_txt, cmp_ok),
             ("Tensile splitting, mostly along the aggregate boundaries (Fig. 10b)", "along (i)", crack_txt, crack_ok),
             ("Seeds differ little (paper shows ⟨sim*i⟩ and sim*1 close; issue 6: peak scatter ≤ 10 %)", "≤ 10 %",
-             "peaks %s MPa, coefficient of variation %.1f %%" % (", ".join("%.2f" % (p / 1e6) for p in peaks), 100 * cv),
+             "peaks %s MPa, coefficient of variation %.1f %%%s" % (", ".join("%.2f" % (p / 1e6) for p in peaks), 100 * cv,
+                                                                    early_txt),
              cv <= 0.10 if len(peaks) >= 2 else None),
             ("⟨sim*i⟩ near Vonk's low-friction (teflon/brush) curves after the peak", "—",
              "no experimental data in the repository: not compared", None)]
