@@ -397,6 +397,29 @@ def ensemble(runs, n=200):
     return grid, mean, lo, hi
 
 
+def coefficient_of_variation(values):
+    m = sum(values) / len(values)
+    return math.sqrt(sum((v - m) ** 2 for v in values) / max(1, len(values) - 1)) / m
+
+
+def cv_interval(values):
+    """90 % interval of the coefficient of variation of the population `values` come from, by normal
+    theory: (n − 1) s²/σ² is χ² with n − 1 degrees of freedom, so σ lies in
+    s·√((n − 1)/χ²(0.95)) … s·√((n − 1)/χ²(0.05)); the quantiles by Wilson and Hilferty's cube-root
+    approximation (within 1 % of the tables from 3 degrees of freedom on), the mean taken as exact
+    (its own error is a factor 1/√n smaller). With seven values the interval is wide (0.69 … 1.92 × the
+    sample's value): seven samples say little about the scatter of the population."""
+    n = len(values)
+    cv = coefficient_of_variation(values)
+    k = n - 1
+
+    def chi2(z):
+        return k * (1.0 - 2.0 / (9.0 * k) + z * math.sqrt(2.0 / (9.0 * k))) ** 3
+
+    z95 = 1.6448536
+    return cv * math.sqrt(k / chi2(z95)), cv * math.sqrt(k / chi2(-z95))
+
+
 # ---------------------------------------------------------------- §5.2.1
 def micro_compression(meta, runs, figs):
     grid, mean, lo, hi = ensemble(runs)
@@ -418,8 +441,8 @@ def micro_compression(meta, runs, figs):
     e0 = history.initial_slope(grid, mean)
     secant = mean[ip] / grid[ip] if grid[ip] > 0 else float("nan")
     peaks = [r.peak for r in runs]
-    pm = sum(peaks) / len(peaks)
-    cv = math.sqrt(sum((p - pm) ** 2 for p in peaks) / max(1, len(peaks) - 1)) / pm
+    cv = coefficient_of_variation(peaks)
+    cv_lo, cv_hi = cv_interval(peaks) if len(peaks) >= 3 else (float("nan"), float("nan"))
     # The same scatter before any seed peaks (docs/microstructure.md: the curves split after ε ≈ 2e-3).
     early = [history.interpolate(r.strain, r.stress, [2.0e-3])[0] for r in runs]
     early = [v for v in early if not math.isnan(v)]
@@ -465,14 +488,64 @@ def micro_compression(meta, runs, figs):
             ("Softening less pronounced than with the §4 model material (§5.2.1)", "less steep", cmp_txt, cmp_ok),
             ("Tensile splitting, mostly along the aggregate boundaries (Fig. 10b)", "along (i)", crack_txt, crack_ok),
             ("Seeds differ little (paper shows ⟨sim*i⟩ and sim*1 close; issue 6: peak scatter ≤ 10 %)", "≤ 10 %",
-             "peaks %s MPa, coefficient of variation %.1f %%%s" % (", ".join("%.2f" % (p / 1e6) for p in peaks), 100 * cv,
-                                                                    early_txt),
+             "peaks %s MPa, coefficient of variation %.1f %% (90 %% interval %.1f … %.1f %%)%s" % (
+                 ", ".join("%.2f" % (p / 1e6) for p in peaks), 100 * cv, 100 * cv_lo, 100 * cv_hi, early_txt),
              cv <= 0.10 if len(peaks) >= 2 else None),
             ("⟨sim*i⟩ near Vonk's low-friction (teflon/brush) curves after the peak", "—",
              "no experimental data in the repository: not compared", None)]
     out = ["Curves from: %s. ⟨sim*i⟩ = mean of the seven curves on common strains." % runs[0].source, "",
            "![Fig. 10a](%s) ![Fig. 10b](%s)" % (f10, f11), ""]
     return out + run_table(runs, COMMON_COLS) + [""] + statements_table(rows)
+
+
+def micro_compression_more_seeds(meta, runs, figs):
+    """Seeds 8 … 14 of the §5.2.1 sample (issue 6): their peaks, and pooled with micro_compression's
+    seven (if that study ran in the same OUT) the coefficient of variation of fourteen peaks with its
+    90 % interval (cv_interval), and how many seeds peak late on the aggregate skeleton (docs/microstructure.md)."""
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    for r in runs:
+        ax.plot(r.strain, mpa(r), lw=1, label=r.label)
+    other = os.path.join(os.path.dirname(os.path.dirname(meta["runs"][0]["dir"])), "..", "micro_compression",
+                         "study.json")
+    first = []
+    if os.path.exists(other):
+        with open(other, encoding="utf-8") as fh:
+            om = json.load(fh)
+        first = [history.Run(m) for m in om["runs"] if os.path.exists(os.path.join(m["dir"], "run", "history.csv"))]
+        for r in first:
+            ax.plot(r.strain, mpa(r), "k-", lw=0.6, alpha=0.5)
+    ax.set_xlabel("nominal strain [1] (compression positive)")
+    ax.set_ylabel("nominal stress [MPa]")
+    ax.set_title("seeds 8 … 14 (colours) and 1 … 7 (grey)", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=6, ncol=2)
+    f = save(fig, figs, "seeds_8_14.png")
+    peaks = [r.peak for r in runs]
+    cv = coefficient_of_variation(peaks)
+    lo, hi = cv_interval(peaks)
+    rows = [("Peak scatter of seeds 8 … 14 (issue 6: ≤ 10 %)", "≤ 10 %",
+             "peaks %s MPa, coefficient of variation %.1f %% (90 %% interval %.1f … %.1f %%)" % (
+                 ", ".join("%.2f" % (p / 1e6) for p in peaks), 100 * cv, 100 * lo, 100 * hi), cv <= 0.10)]
+    if len(first) >= 2:
+        pooled = [r.peak for r in first] + peaks
+        pcv = coefficient_of_variation(pooled)
+        plo, phi = cv_interval(pooled)
+        late = [r for r in first + runs if r.peak_strain >= LATE_PEAK_STRAIN]
+        rows.append(("Peak scatter of all %d seeds (1 … 7 and 8 … 14)" % len(pooled), "≤ 10 %",
+                     "mean %.2f MPa, coefficient of variation %.1f %% (90 %% interval %.1f … %.1f %%); "
+                     "%d of %d seeds peak late (ε ≥ %.1e, on the aggregate skeleton) at %.2f MPa mean, the others "
+                     "at %.2f MPa" % (sum(pooled) / len(pooled) / 1e6, 100 * pcv, 100 * plo, 100 * phi, len(late),
+                                     len(pooled), LATE_PEAK_STRAIN,
+                                     sum(r.peak for r in late) / max(1, len(late)) / 1e6,
+                                     sum(r.peak for r in first + runs if r not in late) /
+                                     max(1, len(pooled) - len(late)) / 1e6), pcv <= 0.10))
+    out = ["Curves from: %s." % runs[0].source, "", "![seeds 8 … 14](%s)" % f, ""]
+    return out + run_table(runs, COMMON_COLS) + [""] + statements_table(rows)
+
+
+# Strain beyond which a §5.2.1 sample has peaked on the aggregate skeleton after surviving its first
+# local failure (docs/microstructure.md: the early peaks lie at 2.0 … 2.4e-3, the late ones at 3.1 … 3.4e-3).
+LATE_PEAK_STRAIN = 2.8e-3
 
 
 # ---------------------------------------------------------------- §5.2.2
@@ -543,7 +616,8 @@ def beams_vs_interfaces(meta, runs, figs):
 
 
 HANDLERS = {"tension_size": tension_size, "compression_platens": compression_platens,
-            "micro_compression": micro_compression, "micro_tension": micro_tension,
+            "micro_compression": micro_compression, "micro_compression_more_seeds": micro_compression_more_seeds,
+            "micro_tension": micro_tension,
             "beams_vs_interfaces": beams_vs_interfaces}
 
 

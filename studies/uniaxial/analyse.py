@@ -290,6 +290,56 @@ def rate_check(out, summary, grid):
                                                            base['peak'], worst, '%.0f' % (at * 1e6) if at else '-'))
 
 
+def spread_uncertainty(runs, grid, scale, worst, at, resamples=1000, rng_seed=1):
+    """How much of the spread between the heights' seed means is sampling noise of a finite
+    ensemble: the standard error of each height's mean at the worst Δw (sample standard deviation
+    of its runs / sqrt(n)), the spread that pure noise of that size gives for this many heights
+    (the mean range of independent normal samples, by simulation), and a bootstrap of the whole
+    statistic (the seeds of each height resampled with replacement, the max spread over the grid
+    recomputed; fixed random seed, so the printed interval is reproducible)."""
+    import random
+    rng = random.Random(rng_seed)
+    # σ of every run on the grid, computed once (None where the run does not reach).
+    tables = {hgt: [[interp(r['w'], r['s'], wq) for wq in grid] for r in rs] for hgt, rs in runs.items()}
+
+    def spread_of(pick):
+        best = 0.0
+        for g in range(len(grid)):
+            vals = []
+            for hgt, idx in pick.items():
+                col = [tables[hgt][i][g] for i in idx]
+                if any(v is None for v in col):
+                    break
+                vals.append(sum(col) / len(col))
+            else:
+                if len(vals) >= 2:
+                    best = max(best, (max(vals) - min(vals)) / scale)
+        return best
+
+    if at is None:
+        return
+    g_at = min(range(len(grid)), key=lambda g: abs(grid[g] - at))
+    ses = []
+    for hgt, rows in tables.items():
+        col = [row[g_at] / scale for row in rows if row[g_at] is not None]
+        if len(col) > 1:
+            m = sum(col) / len(col)
+            ses.append(math.sqrt(sum((v - m) ** 2 for v in col) / (len(col) - 1) / len(col)))
+    if not ses:
+        return
+    se = math.sqrt(sum(v * v for v in ses) / len(ses))
+    k = len(tables)
+    noise_range = sum(max(z) - min(z) for z in ([rng.gauss(0.0, 1.0) for _ in range(k)]
+                                                   for _ in range(20000))) / 20000 * se
+    boot = sorted(spread_of({hgt: [rng.randrange(len(rows)) for _ in rows] for hgt, rows in tables.items()})
+                  for _ in range(resamples))
+    lo, hi = boot[int(0.05 * resamples)], boot[int(0.95 * resamples) - 1]
+    print('sampling noise at %.0f µm: standard error of a height\'s seed mean %.3f σ_peak (rms over the '
+          'heights; per height %s), i.e. %d equal curves would spread by %.3f on average from noise alone; '
+          'bootstrap of the max spread (%d resamples of the seeds): 90 %% interval %.3f … %.3f σ_peak' % (
+              at * 1e6, se, ', '.join('%.3f' % v for v in ses), k, noise_range, resamples, lo, hi))
+
+
 def ensemble(out, max_seeds=50):
     """Seed ensemble of the tension plates (run_ensemble.sh: OUT/ensemble/tension_40x<h>_s<k>).
     Per height the seed-mean stress–Δw curve (column gauges, each run from its peak on, on the Δw
@@ -352,6 +402,7 @@ def ensemble(out, max_seeds=50):
         sub = [wq for wq in grid if wq <= frac * reach]
         ws, wa = max_difference(means, sub, scale)
         print('  on 5 … %.0f µm: %.3f σ_peak (at %s µm)' % (frac * reach * 1e6, ws, '%.0f' % (wa * 1e6) if wa else '-'))
+    spread_uncertainty(runs, grid, scale, worst, at)
     seeds = sorted(set.intersection(*[set(r['seed'] for r in rs) for rs in runs.values()]))
     singles = []
     for k in seeds:

@@ -39,6 +39,18 @@ foreach(t tension_size compression_platens micro_compression micro_tension beams
   set_tests_properties(studies:quick:${t} PROPERTIES FIXTURES_REQUIRED studies_quick LABELS "studies")
 endforeach()
 
+# The report's statistics (the interval of a coefficient of variation, issue 6).
+add_test(NAME studies:report:statistics
+         COMMAND ${DEM_STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(studies:report:statistics PROPERTIES LABELS "studies")
+# The optional study of seven more seeds (not in the default STUDIES): its description generates.
+add_test(NAME studies:gen:micro_compression_more_seeds
+         COMMAND ${DEM_STUDY_PYTHON} ${studies_dir}/scripts/gen.py --root ${PROJECT_SOURCE_DIR}
+                 --out ${CMAKE_BINARY_DIR}/studies-more-seeds --variant full
+                 ${studies_dir}/descriptions/micro_compression.yaml
+                 ${studies_dir}/descriptions/micro_compression_more_seeds.yaml)
+set_tests_properties(studies:gen:micro_compression_more_seeds PROPERTIES LABELS "studies")
+
 # 3. The Makefile: the full studies' dry run lists the expected runs; changing one
 #    config reruns only its dependants (needs the up-to-date quick tree).
 add_test(NAME studies:make:list-full

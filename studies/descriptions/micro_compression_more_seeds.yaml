@@ -1,0 +1,57 @@
+# Seven more samples of the §5.2.1 compression ensemble (issue 6, docs/microstructure.md):
+# mesh seeds 8 … 14, everything else as micro_compression (one overlay, micro seed 1; one run
+# seed; §5 parameters, unrestricted platens, 0.025 1/s). With the paper's seven they say how well
+# seven samples estimate the seed-to-seed scatter of the peak: the report pools the fourteen peaks
+# (if micro_compression ran in the same OUT) and gives 90 % intervals of the coefficient of
+# variation. Not in the Makefile's default STUDIES (40 CPU-minutes at full size):
+#   make -C studies -j2 VARIANT=full STUDIES="micro_compression micro_compression_more_seeds" BIN=...
+study: micro_compression_more_seeds
+title: "§5.2.1 Microstructure compression, seven more seeds (8 … 14): how well seven seeds estimate the scatter"
+report: micro_compression_more_seeds
+defaults:
+  # As micro_compression (the reasons are there).
+  solve:
+    base: [configs/tests/compression_40x40_unrestricted.yaml, configs/materials/paper-s5-microstructure.yaml]
+    set: {integrator.scheme: verlet, time.dt: 0.0, time.dt_fraction: 0.5, contact.friction: 0.0,
+          uniaxial.stop_strain: -6.0e-3, uniaxial.strain_rate: 0.025, time.end: 0.3}
+  quick:
+    solve: {uniaxial.strain_rate: 1.0, uniaxial.ramp_time: 5.0e-4, uniaxial.stop_strain: -6.0e-3, time.end: 0.008}
+post:
+  vtk.every: 2
+specimens:
+  s8:
+    mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 8}}
+    micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
+    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+  s9:
+    mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 9}}
+    micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
+    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+  s10:
+    mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 10}}
+    micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
+    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+  s11:
+    mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 11}}
+    micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
+    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+  s12:
+    mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 12}}
+    micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
+    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+  s13:
+    mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 13}}
+    micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
+    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+  s14:
+    mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 14}}
+    micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
+    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+runs:
+  s8: {specimen: s8, label: "sim*8", solve: {set: {run.seed: 1}}}
+  s9: {specimen: s9, label: "sim*9", solve: {set: {run.seed: 1}}}
+  s10: {specimen: s10, label: "sim*10", solve: {set: {run.seed: 1}}}
+  s11: {specimen: s11, label: "sim*11", solve: {set: {run.seed: 1}}}
+  s12: {specimen: s12, label: "sim*12", solve: {set: {run.seed: 1}}}
+  s13: {specimen: s13, label: "sim*13", solve: {set: {run.seed: 1}}}
+  s14: {specimen: s14, label: "sim*14", solve: {set: {run.seed: 1}}}
