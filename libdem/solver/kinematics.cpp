@@ -135,6 +135,23 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
       g.friction_anchor.push_back(position[i]);
     }
   }
+  if (cfg.platen_hinge) {
+    if (g.mode[1] == DofMode::free || g.mode[2] == DofMode::velocity)
+      throw Error(ExitCode::bad_config, key + ": a hinged platen needs a prescribed y and fixed or free particle "
+                                              "rotations");
+    g.hinge_turns_members = g.mode[2] == DofMode::fixed;
+    double m_sum = 0.0, mx_sum = 0.0;
+    for (std::uint32_t i : g.members) m_sum += p.mass[i], mx_sum += p.mass[i] * position[i];
+    const double xc = mx_sum / m_sum;
+    for (std::uint32_t i : g.members) {
+      g.hinge_arm.push_back(position[i] - xc);
+      g.hinge_inertia += p.mass[i] * (position[i] - xc) * (position[i] - xc);
+      if (g.hinge_turns_members) g.hinge_inertia += p.inertia[i];
+    }
+    if (!(g.hinge_inertia > 0.0))
+      throw Error(ExitCode::bad_config, key + ": a hinged platen needs members at two different x positions");
+    g.hinge = true;
+  }
   return g;
 }
 

@@ -56,6 +56,9 @@ struct GroupConfig {
   // stick stiffness per unit particle diameter (N/m²).
   double platen_friction = 0.0;
   double platen_stiffness = 0.0;
+  // Hinged platen (uniaxial.platen_rotation = free; not a `groups:` key):
+  // the members' prescribed y dofs follow a rigid line that turns freely.
+  bool platen_hinge = false;
 };
 
 // A resolved group.
@@ -72,6 +75,24 @@ struct Group {
   // moved by slip; checkpointed by the solver).
   double friction = 0.0;
   std::vector<double> friction_stiffness, friction_arm, friction_anchor;
+  // Hinged platen (GroupConfig::platen_hinge): the members are carried by a
+  // rigid, massless platen that follows the prescribed y motion at the
+  // members' mass centre x_c and turns freely about it, so it transmits no
+  // moment (the rotating boundary of a tension test; the paper's rows are
+  // non-rotating). Member m's y is then
+  //   y_m = y0_m + s(t) + φ·a_m,  a_m = x0_m − x_c  (small rotation),
+  // and, if the members' rotations are prescribed (a glued, restricted
+  // platen), θ_m = φ. φ obeys J φ̈ = M with J = Σ m_m a_m² (+ Σ I_m if they
+  // turn with it) and M = Σ a_m f_y,m (+ Σ moments on them); Σ m_m a_m = 0
+  // by the choice of x_c, so the platen's translation does not enter. The
+  // members' x stay as prescribed (the row is one particle thick, so the
+  // x shift −φ (y_m − y_c) of a turning row is left out). φ, φ̇, φ̈ are
+  // advanced by velocity Verlet (state, checkpointed).
+  bool hinge = false;
+  bool hinge_turns_members = false; // the members' rotation dofs follow φ
+  std::vector<double> hinge_arm; // a_m per member, m
+  double hinge_inertia = 0.0;    // J, kg·m²/m
+  double hinge_angle = 0.0, hinge_rate = 0.0, hinge_accel = 0.0; // φ (rad), φ̇, φ̈
   // Fraction of the force applied at time t.
   double force_factor(double t) const { return force_ramp_time > 0.0 && t < force_ramp_time ? t / force_ramp_time : 1.0; }
 };

@@ -123,7 +123,7 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
   broad_phase();
   narrow_phase();
   bond_forces();
-  gather_forces(0.0);
+  gather_forces(0.0, false); // φ̈ of hinged platens at t = 0, no step taken
   std::copy(accel_.begin(), accel_.end(), d_[2].begin());
   energy_.kinetic0 = energy_.kinetic = kinetic_energy();
   if (bonds_) energy_.bond_elastic0 = energy_.bond_elastic = bonds_->elastic_energy();
@@ -189,6 +189,7 @@ StepResult Solver::step() {
   const bool cpu = profile_cpu_time_;
   double t0 = profile_seconds(cpu);
   predict();
+  predict_hinges();
   impose_kinematics(t_new);
   lap(cpu, t0, profile_.predict);
   broad_phase();
@@ -214,6 +215,39 @@ void Solver::predict() { integrator_predict(settings_.scheme, dofs(), dt_); }
 
 void Solver::correct() { integrator_correct(settings_.scheme, dofs(), accel_.data(), dt_); }
 
+// Hinged platens (kinematics.hpp), velocity Verlet: φ_{n+1} = φ + Δt φ̇ +
+// ½Δt² φ̈ before the step's forces, with the predicted rate φ̇ + Δt φ̈ for the
+// predictor's velocities; advance_hinges() completes the rate once φ̈_{n+1}
+// is known.
+void Solver::predict_hinges() {
+  for (Group& grp : groups_) {
+    if (!grp.hinge) continue;
+    grp.hinge_angle += dt_ * grp.hinge_rate + 0.5 * dt_ * dt_ * grp.hinge_accel;
+    grp.hinge_rate += dt_ * grp.hinge_accel;
+  }
+}
+
+// φ̈ = M/J from the forces just gathered (M = Σ a_m f_y,m, external forces
+// on the members included), the members' y accelerations a(t) + a_m φ̈, and,
+// within a step, φ̇_{n+1} = φ̇_pred + ½Δt (φ̈_{n+1} − φ̈_n) (the trapezoid of
+// velocity Verlet). With φ̈ from the same forces the platen's support forces
+// have no moment about x_c, so it does no work through its rotation.
+void Solver::advance_hinges(double a_y_of_group_time, Group& grp, bool within_step) {
+  double moment = 0.0;
+  for (std::size_t m = 0; m < grp.members.size(); ++m) {
+    const std::size_t dof = n_ + grp.members[m];
+    moment += grp.hinge_arm[m] * (f_int_[dof] + f_ext_[dof]);
+    if (grp.hinge_turns_members) moment += f_int_[dof + n_] + f_ext_[dof + n_]; // the θ dof
+  }
+  const double accel = moment / grp.hinge_inertia;
+  if (within_step) grp.hinge_rate += 0.5 * dt_ * (accel - grp.hinge_accel);
+  grp.hinge_accel = accel;
+  for (std::size_t m = 0; m < grp.members.size(); ++m) {
+    accel_[n_ + grp.members[m]] = a_y_of_group_time + grp.hinge_arm[m] * accel;
+    if (grp.hinge_turns_members) accel_[2 * n_ + grp.members[m]] = accel;
+  }
+}
+
 void Solver::impose_kinematics(double t) {
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     const Group& grp = groups_[g];
@@ -223,11 +257,14 @@ void Solver::impose_kinematics(double t) {
       const double s = moving ? grp.profile[c].displacement(t) : 0.0;
       const double v = moving ? grp.profile[c].velocity(t) : 0.0;
       const double a = moving ? grp.profile[c].acceleration(t) : 0.0;
-      for (std::uint32_t i : grp.members) {
-        const std::size_t dof = static_cast<std::size_t>(c) * n_ + i;
-        d_[0][dof] = x0_[dof] + s;
-        d_[1][dof] = v;
-        d_[2][dof] = a;
+      // + the hinged platen's rotation (kinematics.hpp): y by φ·a_m, θ by φ.
+      const bool hinged_y = c == 1 && grp.hinge, hinged_theta = c == 2 && grp.hinge_turns_members;
+      for (std::size_t m = 0; m < grp.members.size(); ++m) {
+        const std::size_t dof = static_cast<std::size_t>(c) * n_ + grp.members[m];
+        const double arm = hinged_y ? grp.hinge_arm[m] : hinged_theta ? 1.0 : 0.0;
+        d_[0][dof] = x0_[dof] + s + arm * grp.hinge_angle;
+        d_[1][dof] = v + arm * grp.hinge_rate;
+        d_[2][dof] = a + arm * grp.hinge_accel;
         for (std::size_t k = 3; k < static_cast<std::size_t>(values_); ++k) d_[k][dof] = 0.0;
       }
     }
@@ -443,7 +480,7 @@ void Solver::update_external_forces(double t) {
   }
 }
 
-void Solver::gather_forces(double t) {
+void Solver::gather_forces(double t, bool within_step) {
   if (has_external_forces_) update_external_forces(t);
   // The interaction forces (contacts in slot order, then bonds in bond order,
   // Eq. 5) scattered onto the particles and turned into accelerations,
@@ -539,6 +576,9 @@ void Solver::gather_forces(double t) {
     }
     reactions_[g] = r;
   }
+  for (Group& grp : groups_)
+    if (grp.hinge)
+      advance_hinges(grp.mode[1] == DofMode::velocity ? grp.profile[1].acceleration(t) : 0.0, grp, within_step);
 }
 
 double Solver::kinetic_energy() const {
@@ -716,6 +756,10 @@ void Solver::save_state(Snapshot& s) const {
   s.put_text("bond_model_state", std::move(bond_state));
   for (std::size_t g = 0; g < groups_.size(); ++g) // platen friction state (only scenes that have it)
     if (groups_[g].friction > 0.0) s.put("group_" + std::to_string(g) + "_friction_anchor", groups_[g].friction_anchor);
+  for (std::size_t g = 0; g < groups_.size(); ++g) // hinged platens: φ, φ̇, φ̈
+    if (groups_[g].hinge)
+      s.put("group_" + std::to_string(g) + "_hinge",
+            std::vector<double>{groups_[g].hinge_angle, groups_[g].hinge_rate, groups_[g].hinge_accel});
 }
 
 void Solver::save_output_records(Snapshot& s) const {
@@ -800,6 +844,11 @@ void Solver::load_state(const Snapshot& s) {
   for (std::size_t g = 0; g < groups_.size(); ++g)
     if (groups_[g].friction > 0.0)
       groups_[g].friction_anchor = s.f64("group_" + std::to_string(g) + "_friction_anchor", groups_[g].members.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g)
+    if (groups_[g].hinge) {
+      const std::vector<double> h = s.f64("group_" + std::to_string(g) + "_hinge", 3);
+      groups_[g].hinge_angle = h[0], groups_[g].hinge_rate = h[1], groups_[g].hinge_accel = h[2];
+    }
   refresh_bond_exclusions();
   // The skin reference of the candidate list is part of the state: with it
   // the restarted run rebuilds at exactly the steps the uninterrupted one does.

@@ -172,7 +172,10 @@ private:
   void broad_phase();
   void narrow_phase();
   void bond_forces();
-  void gather_forces(double t);
+  // within_step: false for the forces at t = 0 (no hinge rate to advance).
+  void gather_forces(double t, bool within_step = true);
+  void predict_hinges();
+  void advance_hinges(double a_y_of_group_time, Group& grp, bool within_step);
   void update_external_forces(double t);
   void correct();
   StepResult account_energy();

@@ -25,6 +25,12 @@ void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c) {
          "motion and rotation fixed (high-friction platens); friction: in between, Coulomb friction "
          "uniaxial.platen_friction of the platen on each boundary particle (rotation free)",
          {"unrestricted", "restricted", "friction"});
+  s.text("uniaxial.platen_rotation", &c.platen_rotation, "fixed",
+         "fixed: each boundary row moves as a whole without turning (the paper's strain-driven rows: non-rotating "
+         "platens); free: hinged platens that turn freely about the row's mass centre, so they transmit no moment "
+         "(history.csv gains rotation_top, rotation_bottom); needs platen restricted (glued: the row's particles turn with "
+         "the platen) or friction",
+         {"fixed", "free"});
   s.real("uniaxial.platen_friction", &c.platen_friction, 0.0, "1",
          "platen = friction: Coulomb coefficient mu between platen and boundary particles, |F_x| <= mu |N| with N the "
          "platen's normal force on the particle (0: unrestricted, large: restricted)",
@@ -72,6 +78,11 @@ void validate_uniaxial_config(const config::Schema& s, const UniaxialConfig& c, 
     s.fail("uniaxial.platen_friction", "must be positive for platen = friction (0 is the unrestricted platen)");
   if (c.platen != "friction" && c.platen_friction > 0.0)
     s.fail("uniaxial.platen_friction", "is set but uniaxial.platen is '" + c.platen + "' (use platen: friction)");
+  // Free x and free turning platens at both ends leave the specimen free to
+  // turn as a rigid body (nothing resists it): a mechanism, refused.
+  if (c.platen_rotation == "free" && c.platen == "unrestricted")
+    s.fail("uniaxial.platen_rotation", "free (hinged platens) needs the rows held sideways: platen restricted (glued) "
+                                       "or friction; with unrestricted rows the specimen could turn as a rigid body");
   for (const GroupConfig& g : user_groups)
     if (g.name == "top" || g.name == "bottom")
       s.fail("groups", "group name '" + g.name + "' is taken by the uniaxial test's boundary rows");
@@ -108,6 +119,7 @@ std::vector<GroupConfig> uniaxial_groups(const UniaxialConfig& c, double height)
     }
     if (c.platen == "restricted") g.x.mode = g.rotation.mode = "fixed";
     if (c.platen == "friction") g.platen_friction = c.platen_friction, g.platen_stiffness = c.platen_stiffness;
+    g.platen_hinge = c.platen_rotation == "free";
   }
   return out;
 }
@@ -248,6 +260,7 @@ std::string UniaxialMonitor::columns() const {
   for (std::size_t g = 0; g < width_gauges_; ++g) add(g, "_inelastic [m]");
   for (std::size_t g = width_gauges_; g < gauges_.size(); ++g) add(g, " [m]");
   for (std::size_t g = width_gauges_; g < gauges_.size(); ++g) add(g, "_inelastic [m]");
+  if (cfg_.platen_rotation == "free") out += ",rotation_top [rad],rotation_bottom [rad]";
   return out;
 }
 
@@ -307,6 +320,8 @@ std::string UniaxialMonitor::row(const Solver& s) {
   for (std::size_t k = 0; k < width_gauges_; ++k) out += fmt(inelastic(k));
   for (std::size_t k = width_gauges_; k < gauges_.size(); ++k) out += fmt(elong_[k]);
   for (std::size_t k = width_gauges_; k < gauges_.size(); ++k) out += fmt(inelastic(k));
+  if (cfg_.platen_rotation == "free")
+    out += fmt(s.groups()[top_].hinge_angle) + fmt(s.groups()[bottom_].hinge_angle);
   return out;
 }
 

@@ -59,7 +59,8 @@ struct UniaxialConfig {
   bool enabled = false;
   std::string load = "tension";        // tension | compression
   std::string drive = "symmetric";     // symmetric | one_sided
-  std::string platen = "unrestricted"; // unrestricted | restricted
+  std::string platen = "unrestricted"; // unrestricted | restricted | friction
+  std::string platen_rotation = "fixed"; // fixed: the rows do not turn (paper); free: hinged platens
   double strain_rate = 0.0;            // 1/s, magnitude of the final nominal strain rate
   double ramp_time = 0.0;              // s
   double row_depth = 0.0;              // m: boundary-row selection depth (group side_depth)

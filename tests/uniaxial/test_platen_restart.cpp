@@ -189,15 +189,19 @@ TEST_CASE("a uniaxial run restarted from a checkpoint equals the uninterrupted r
           "[uniaxial][restart]") {
   // The grid pulled to failure: the peak, the stop after the peak and the
   // initial-slope moduli (E_measured, the inelastic gauge columns) all depend
-  // on the monitor's state from the first row on.
+  // on the monitor's state from the first row on. Also with hinged platens,
+  // whose angle, rate and acceleration are state.
   const std::string mesh = grid_mesh(4, 6);
+  const std::string platens = GENERATE(std::string(""), std::string("  platen: restricted\n  platen_rotation: free\n"));
+  INFO("platens: " << (platens.empty() ? "unrestricted" : "restricted, hinged"));
   const std::string cfg = write_scene(
-      "restart", scene(mesh, "  strain_rate: 0.05\n  ramp_time: 5.0e-4\n  stop_stress_fraction: 0.05\n", 0.05));
+      "restart", scene(mesh, "  strain_rate: 0.05\n  ramp_time: 5.0e-4\n  stop_stress_fraction: 0.05\n" + platens, 0.05));
   const std::string ref = kTmp + "/restart_reference", run = kTmp + "/restart_run";
   // Same config (and so the same config hash in the snapshots) for both runs;
   // a finished run removes its checkpoint.
   const std::string args = " --config " + cfg +
-                           " --set output.snapshot_every=0 --set output.checkpoint_every=8000 --set run.threads=1 --force";
+                           " --set output.snapshot_every=0 --set output.checkpoint_every=8000 --set run.threads=1 --force" +
+                           (platens.empty() ? "" : " --set bonds.interface.scatter=0.1");
   // The same run directory too (it is part of the config): the reference
   // run is moved away once it has finished.
   fs::remove_all(ref);
@@ -222,6 +226,58 @@ TEST_CASE("a uniaxial run restarted from a checkpoint equals the uninterrupted r
   CHECK(h.rows.back()[h.column("step")] > 8000);
 }
 
+TEST_CASE("hinged platens turn freely without doing work and stay level on a symmetric specimen",
+          "[uniaxial][platen]") {
+  // Glued (restricted) rows on platens that turn about the row's mass centre
+  // (uniaxial.platen_rotation = free, kinematics.hpp). A symmetric grid
+  // without strength scatter has no moment to turn them: φ stays at round-off.
+  // With ±10 % scatter the grid cracks from one side and the platens turn;
+  // their support forces have no moment about x_c, so the ledger must still
+  // close (a platen that did work through its rotation would show up as
+  // energy error); and the non-rotating rows of the same specimen do not turn.
+  const std::string mesh = grid_mesh(6, 8);
+  const std::string loading = "  strain_rate: 0.05\n  ramp_time: 5.0e-4\n  platen: restricted\n";
+  auto run = [&](const std::string& name, const std::string& uniaxial, const std::string& extra) {
+    const std::string dir = kTmp + "/hinge_" + name;
+    const std::string cfg = write_scene("hinge_" + name, scene(mesh, loading + uniaxial, 0.05));
+    REQUIRE(shell(kTool + " --force --config " + cfg + " --set run.threads=1 --set output.run_dir=" + dir + extra +
+                  " > /dev/null") == 0);
+    return history(dir);
+  };
+  const std::string scatter = " --set bonds.interface.scatter=0.1";
+  {
+    INFO("symmetric grid, elastic");
+    const csv::Table h = run("symmetric", "  platen_rotation: free\n  stop_strain: 5.0e-5\n", "");
+    double worst = 0.0;
+    for (const auto& row : h.rows)
+      worst = std::max({worst, std::abs(row[h.column("rotation_top")]), std::abs(row[h.column("rotation_bottom")])});
+    CHECK(worst < 1e-12); // against φ ≈ 1e-4 rad in the cracking case below
+  }
+  const csv::Table hinged = run("scatter", "  platen_rotation: free\n  stop_stress_fraction: 0.05\n", scatter);
+  const double phi_top = last(hinged, "rotation_top"), phi_bottom = last(hinged, "rotation_bottom");
+  INFO("platen rotations at the end: top " << phi_top << " rad, bottom " << phi_bottom << " rad");
+  CHECK(std::max(std::abs(phi_top), std::abs(phi_bottom)) > 1e-5); // the crack opened from one side
+  const std::size_t e_col = hinged.column("energy_error"), w_col = hinged.column("prescribed_work");
+  const double work = std::abs(hinged.rows.back()[w_col]);
+  REQUIRE(work > 0.0);
+  double worst = 0.0;
+  for (const auto& row : hinged.rows) worst = std::max(worst, std::abs(row[e_col]) / work);
+  INFO("max |energy error| / work: " << worst);
+  // The ledger of this grid closes to ~1e-9 (1.4e-9 measured, as without
+  // hinges); leaving the platen's φ̈ out of its particles' accelerations, i.e.
+  // support forces with a moment about x_c, gave 3e-6: the bound between.
+  CHECK(worst < 1e-7);
+  const csv::Table fixed = run("fixed", "  stop_stress_fraction: 0.05\n", scatter);
+  CHECK_FALSE(fixed.has_column("rotation_top")); // non-rotating rows: no rotation columns
+  // Rows that may turn carry less at the peak than rows held level (the
+  // crack opens from one side instead of being forced to open evenly).
+  double peak_hinged = 0.0, peak_fixed = 0.0;
+  for (const auto& row : hinged.rows) peak_hinged = std::max(peak_hinged, row[hinged.column("stress")]);
+  for (const auto& row : fixed.rows) peak_fixed = std::max(peak_fixed, row[fixed.column("stress")]);
+  INFO("peaks: hinged " << peak_hinged << " Pa, fixed " << peak_fixed << " Pa");
+  CHECK(peak_hinged < peak_fixed);
+}
+
 TEST_CASE("bad platen and column input: one-line error naming the key, nothing written", "[uniaxial][platen]") {
   const std::string mesh = grid_mesh(4, 6);
   const std::string dir = kTmp + "/bad";
@@ -244,4 +300,7 @@ TEST_CASE("bad platen and column input: one-line error naming the key, nothing w
   expect("mu_negative", "  platen: friction\n  platen_friction: -0.3\n", "uniaxial.platen_friction");
   // 40 columns on a 4-particle-wide plate: some column band holds no particle.
   expect("columns", "  gauge_columns: 40\n", "uniaxial.gauge_columns");
+  // Free-turning platens on rows free sideways: the specimen could turn as a rigid body.
+  expect("hinge_unrestricted", "  platen_rotation: free\n", "uniaxial.platen_rotation: free (hinged platens) needs");
+  expect("hinge_word", "  platen: restricted\n  platen_rotation: hinged\n", "uniaxial.platen_rotation");
 }
