@@ -2,3 +2,6 @@
 # rows; results for this machine are kept in bench/perf/results.csv.
 add_executable(bench_perf bench_perf.cpp)
 target_link_libraries(bench_perf PRIVATE dem dem_warnings)
+# Memory throughput by working-set size (docs/performance.md, session 6).
+add_executable(bench_stream bench_stream.cpp)
+target_link_libraries(bench_stream PRIVATE dem_warnings)
