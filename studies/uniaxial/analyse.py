@@ -340,14 +340,14 @@ def spread_uncertainty(runs, grid, scale, worst, at, resamples=1000, rng_seed=1)
               at * 1e6, se, ', '.join('%.3f' % v for v in ses), k, noise_range, resamples, lo, hi))
 
 
-def ensemble(out, max_seeds=50):
+def ensemble(out, platens='paper', max_seeds=50):
     """Seed ensemble of the tension plates (run_ensemble.sh: OUT/ensemble/tension_40x<h>_s<k>).
     Per height the seed-mean stress–Δw curve (column gauges, each run from its peak on, on the Δw
     range every run of the ensemble reaches); the largest spread between the heights' mean curves,
     in units of the mean peak, against the spread of single realisations (one seed per height);
     the crack count per run (columns with a second crack, crack_width_columns_all) and the band
     of the crack across the width (range of the chosen gauges' centres)."""
-    base = os.path.join(out, 'ensemble')
+    base = os.path.join(out, 'ensemble' if platens == 'paper' else 'ensemble_' + platens)
     runs = {}
     for hgt in HEIGHTS:
         for k in range(1, max_seeds + 1):
@@ -366,7 +366,7 @@ def ensemble(out, max_seeds=50):
     if not runs:
         print('\n## Seed ensemble: no runs under %s' % base)
         return None
-    print('\n## Seed ensemble (run_ensemble.sh; column gauges, inelastic)')
+    print('\n## Seed ensemble, platens: %s (run_ensemble.sh; column gauges, inelastic)' % platens)
     print('plate | seeds | peak mean [MPa] | peak CV [%] | runs with a column crossed by two cracks | '
           'crack band across the width, median over the runs [gauge steps]')
     for hgt, rs in runs.items():
@@ -416,7 +416,10 @@ def ensemble(out, max_seeds=50):
 
 if __name__ == '__main__':
     if '--ensemble' in sys.argv:
-        ensemble([a for a in sys.argv[1:] if a != '--ensemble'][0] if len(sys.argv) > 2 else 'out/uniaxial')
+        # analyse.py OUT --ensemble [PLATENS]   (PLATENS as in run_ensemble.sh: paper, restricted, hinged)
+        k = sys.argv.index('--ensemble')
+        ens_out = sys.argv[1] if k > 1 else 'out/uniaxial'
+        ensemble(ens_out, sys.argv[k + 1] if len(sys.argv) > k + 1 else 'paper')
     else:
         main(sys.argv[1] if len(sys.argv) > 1 else 'out/uniaxial')
 

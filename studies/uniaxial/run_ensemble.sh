@@ -5,29 +5,40 @@
 # stress–Δw curves of all heights coincide, one crack perpendicular to the
 # load — can be judged on the mean behaviour and not on one random specimen
 # per height. Run from the repository root:
-#   studies/uniaxial/run_ensemble.sh [BUILD_DIR] [N] [JOBS]   (defaults build/release, 5, 1)
-# then  /usr/bin/python3 studies/uniaxial/analyse.py out/uniaxial --ensemble
+#   studies/uniaxial/run_ensemble.sh [BUILD_DIR] [N] [JOBS] [PLATENS]   (defaults build/release, 5, 1, paper)
+# then  /usr/bin/python3 studies/uniaxial/analyse.py out/uniaxial --ensemble [PLATENS]
+# PLATENS: paper (the configs' unrestricted, non-rotating rows; out/uniaxial/ensemble),
+# restricted (rows glued, non-rotating) or hinged (rows glued to platens that turn freely,
+# uniaxial.platen_rotation = free); the latter two in out/uniaxial/ensemble_<PLATENS>.
+# HEIGHTS (environment) limits the plates, e.g. HEIGHTS="20 40 72"; default all six.
 # A run whose status.txt exists is not repeated; one thread per run.
 set -eu
 BUILD=${1:-build/release}
 N=${2:-5}
 JOBS=${3:-1}
-OUT=out/uniaxial/ensemble
-mkdir -p "$OUT/mesh"
+PLATENS=${4:-paper}
+HEIGHTS=${HEIGHTS:-72 64 40 30 20 10}
+case "$PLATENS" in
+  paper) OUT=out/uniaxial/ensemble; SETS="" ;;
+  restricted) OUT=out/uniaxial/ensemble_restricted; SETS="--set uniaxial.platen=restricted" ;;
+  hinged) OUT=out/uniaxial/ensemble_hinged; SETS="--set uniaxial.platen=restricted --set uniaxial.platen_rotation=free" ;;
+  *) echo "run_ensemble.sh: PLATENS must be paper, restricted or hinged, not '$PLATENS'" >&2; exit 2 ;;
+esac
+mkdir -p "$OUT" out/uniaxial/ensemble/mesh
 one() { # height seed
   h=$1; s=$2
-  mesh=$OUT/mesh/plate_40x${h}_s$s.vtp
+  mesh=out/uniaxial/ensemble/mesh/plate_40x${h}_s$s.vtp # the same specimens for every PLATENS
   dir=$OUT/tension_40x${h}_s$s
   [ -f "$dir/status.txt" ] && return 0
   [ -f "$mesh" ] || "$BUILD/bin/dem-mesh" --config configs/mesh/plate_40x$h.yaml --set seeds.random_seed=$s \
     --set output.file="$PWD/$mesh" --force > "$dir.mesh.log" 2>&1
   nice -n 5 "$BUILD/bin/dem-solve" --config configs/tests/tension_40x$h.yaml --force --set run.threads=1 \
     --set run.seed=$s --set mesh.file="$PWD/$mesh" --set output.progress=false --set output.snapshot_every=0 \
-    --set output.run_dir="$PWD/$dir" > "$dir.log" 2>&1 || echo "FAILED: plate 40x$h seed $s ($dir.log)"
+    $SETS --set output.run_dir="$PWD/$dir" > "$dir.log" 2>&1 || echo "FAILED: plate 40x$h seed $s ($dir.log)"
 }
 jobs=""
 for s in $(seq 1 "$N"); do
-  for h in 72 64 40 30 20 10; do
+  for h in $HEIGHTS; do
     one "$h" "$s" &
     jobs="$jobs $!"
     if [ "$(echo $jobs | wc -w)" -ge "$JOBS" ]; then wait $jobs; jobs=""; fi
