@@ -160,8 +160,10 @@ void apply_platen_friction(Group& g, std::size_t n, const double* x, const doubl
   for (std::size_t m = 0; m < g.members.size(); ++m) {
     const std::size_t i = g.members[m];
     // Support force in y: what the platen adds so that the particle follows
-    // the prescribed acceleration, m·a_y = f_int,y + f_ext,y + N.
-    const double normal = mass[i] * a_y - f_int[n + i] - f_ext[n + i];
+    // the prescribed acceleration, m·a_y = f_int,y + f_ext,y + N (on a hinged
+    // platen a_y includes the turning platen's a_m·φ̈).
+    const double a_member = g.hinge ? a_y + g.hinge_arm[m] * g.hinge_accel : a_y;
+    const double normal = mass[i] * a_member - f_int[n + i] - f_ext[n + i];
     const double limit = g.friction * std::abs(normal);
     const double k = g.friction_stiffness[m];
     double& anchor = g.friction_anchor[m];

@@ -107,7 +107,9 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
 // force of the platen on the particle in y (from the interaction forces
 // `f_int`, the particle's mass and the prescribed y acceleration `a_y`);
 // beyond the limit the particle slides and the anchor a follows it. F_x acts
-// at the platen face, so it also exerts the moment −arm·F_x. Adds to `f_ext`
+// at the platen face, so it also exerts the moment −arm·F_x (on a hinged
+// platen the member's y acceleration is a_y + a_m·φ̈, with this step's φ̈
+// already computed). Adds to `f_ext`
 // (3N: x, y, θ blocks), so the solver's ledger counts its work as external,
 // and the matching accelerations to `acc` (which already hold the rest).
 void apply_platen_friction(Group& g, std::size_t n, const double* x, const double* f_int, const double* mass,

@@ -556,12 +556,6 @@ void Solver::gather_forces(double t, bool within_step) {
       scatter(n * me / threads, n * (me + 1) / threads);
     }
   }
-  // Platen friction (uniaxial test), from the support forces just gathered;
-  // it corrects the accelerations of its particles (kinematics.hpp).
-  for (Group& grp : groups_)
-    if (grp.friction > 0.0)
-      apply_platen_friction(grp, n_, x, f_int_.data(), p_.mass.data(), im,
-                            grp.mode[1] == DofMode::velocity ? grp.profile[1].acceleration(t) : 0.0, f_ext_.data(), acc);
   // Prescribed dofs follow their velocity history; groups' reactions.
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     const Group& grp = groups_[g];
@@ -576,9 +570,19 @@ void Solver::gather_forces(double t, bool within_step) {
     }
     reactions_[g] = r;
   }
+  // Hinged platens before the platen friction: the friction's normal force
+  // needs the members' y accelerations, φ̈ included (the friction adds no y
+  // force, so φ̈ does not depend on it).
   for (Group& grp : groups_)
     if (grp.hinge)
       advance_hinges(grp.mode[1] == DofMode::velocity ? grp.profile[1].acceleration(t) : 0.0, grp, within_step);
+  // Platen friction (uniaxial test), from the support forces just gathered;
+  // it corrects the accelerations of its particles' free x and θ dofs
+  // (kinematics.hpp), which the reactions above do not read.
+  for (Group& grp : groups_)
+    if (grp.friction > 0.0)
+      apply_platen_friction(grp, n_, x, f_int_.data(), p_.mass.data(), im,
+                            grp.mode[1] == DofMode::velocity ? grp.profile[1].acceleration(t) : 0.0, f_ext_.data(), acc);
 }
 
 double Solver::kinetic_energy() const {
