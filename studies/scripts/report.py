@@ -397,6 +397,16 @@ def ensemble(runs, n=200):
     return grid, mean, lo, hi
 
 
+def sibling_runs(meta, study_name):
+    """The runs (with a history) of another study in the same OUT, or [] if it did not run."""
+    path = os.path.join(os.path.dirname(os.path.dirname(meta["runs"][0]["dir"])), "..", study_name, "study.json")
+    if not os.path.exists(path):
+        return []
+    with open(path, encoding="utf-8") as fh:
+        other = json.load(fh)
+    return [history.Run(m) for m in other["runs"] if os.path.exists(os.path.join(m["dir"], "run", "history.csv"))]
+
+
 def coefficient_of_variation(values):
     m = sum(values) / len(values)
     return math.sqrt(sum((v - m) ** 2 for v in values) / max(1, len(values) - 1)) / m
@@ -448,21 +458,15 @@ def micro_compression(meta, runs, figs):
     early = [v for v in early if not math.isnan(v)]
     early_txt = ""
     if len(early) >= 2:
-        em = sum(early) / len(early)
-        ecv = math.sqrt(sum((v - em) ** 2 for v in early) / (len(early) - 1)) / em
         early_txt = "; at ε = 2.0e-3: %.1f … %.1f MPa, coefficient of variation %.1f %%" % (
-            min(early) / 1e6, max(early) / 1e6, 100 * ecv)
+            min(early) / 1e6, max(early) / 1e6, 100 * coefficient_of_variation(early))
     # Softening compared with the §4 model material (compression_platens, unrestricted), if that study ran.
     soft = [r.post_peak_strain_to(0.8) for r in runs]
     soft_rel = [d / r.peak_strain for d, r in zip(soft, runs) if d]
-    other = os.path.join(os.path.dirname(os.path.dirname(meta["runs"][0]["dir"])), "..", "compression_platens",
-                         "study.json")
+    platens = sibling_runs(meta, "compression_platens")
     cmp_txt, cmp_ok = "compression_platens study not run", None
-    if os.path.exists(other):
-        with open(other, encoding="utf-8") as fh:
-            om = json.load(fh)
-        u = [history.Run(m) for m in om["runs"] if m["name"] == "unrestricted"
-             if os.path.exists(os.path.join(m["dir"], "run", "history.csv"))]
+    if platens:
+        u = [r for r in platens if r.name == "unrestricted"]
         if u:
             du = u[0].post_peak_strain_to(0.8)
             du_rel = du / u[0].peak_strain if du else None
@@ -505,15 +509,9 @@ def micro_compression_more_seeds(meta, runs, figs):
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     for r in runs:
         ax.plot(r.strain, mpa(r), lw=1, label=r.label)
-    other = os.path.join(os.path.dirname(os.path.dirname(meta["runs"][0]["dir"])), "..", "micro_compression",
-                         "study.json")
-    first = []
-    if os.path.exists(other):
-        with open(other, encoding="utf-8") as fh:
-            om = json.load(fh)
-        first = [history.Run(m) for m in om["runs"] if os.path.exists(os.path.join(m["dir"], "run", "history.csv"))]
-        for r in first:
-            ax.plot(r.strain, mpa(r), "k-", lw=0.6, alpha=0.5)
+    first = sibling_runs(meta, "micro_compression")
+    for r in first:
+        ax.plot(r.strain, mpa(r), "k-", lw=0.6, alpha=0.5)
     ax.set_xlabel("nominal strain [1] (compression positive)")
     ax.set_ylabel("nominal stress [MPa]")
     ax.set_title("seeds 8 … 14 (colours) and 1 … 7 (grey)", fontsize=9)
@@ -530,21 +528,21 @@ def micro_compression_more_seeds(meta, runs, figs):
         pooled = [r.peak for r in first] + peaks
         pcv = coefficient_of_variation(pooled)
         plo, phi = cv_interval(pooled)
-        late = [r for r in first + runs if r.peak_strain >= LATE_PEAK_STRAIN]
+        late = [r.peak for r in first + runs if r.peak_strain >= LATE_PEAK_STRAIN]
+        early = [r.peak for r in first + runs if r.peak_strain < LATE_PEAK_STRAIN]
         rows.append(("Peak scatter of all %d seeds (1 … 7 and 8 … 14)" % len(pooled), "≤ 10 %",
                      "mean %.2f MPa, coefficient of variation %.1f %% (90 %% interval %.1f … %.1f %%); "
                      "%d of %d seeds peak late (ε ≥ %.1e, on the aggregate skeleton) at %.2f MPa mean, the others "
                      "at %.2f MPa" % (sum(pooled) / len(pooled) / 1e6, 100 * pcv, 100 * plo, 100 * phi, len(late),
-                                     len(pooled), LATE_PEAK_STRAIN,
-                                     sum(r.peak for r in late) / max(1, len(late)) / 1e6,
-                                     sum(r.peak for r in first + runs if r not in late) /
-                                     max(1, len(pooled) - len(late)) / 1e6), pcv <= 0.10))
+                                     len(pooled), LATE_PEAK_STRAIN, sum(late) / max(1, len(late)) / 1e6,
+                                     sum(early) / max(1, len(early)) / 1e6), pcv <= 0.10))
     out = ["Curves from: %s." % runs[0].source, "", "![seeds 8 … 14](%s)" % f, ""]
     return out + run_table(runs, COMMON_COLS) + [""] + statements_table(rows)
 
 
 # Strain beyond which a §5.2.1 sample has peaked on the aggregate skeleton after surviving its first
-# local failure (docs/microstructure.md: the early peaks lie at 2.0 … 2.4e-3, the late ones at 3.1 … 3.4e-3).
+# local failure (docs/microstructure.md: over the 14 seeds the early peaks lie at 1.9 … 2.4e-3, the late ones
+# at 2.8 … 3.7e-3).
 LATE_PEAK_STRAIN = 2.8e-3
 
 

@@ -290,7 +290,7 @@ def rate_check(out, summary, grid):
                                                            base['peak'], worst, '%.0f' % (at * 1e6) if at else '-'))
 
 
-def spread_uncertainty(runs, grid, scale, worst, at, resamples=1000, rng_seed=1):
+def spread_uncertainty(runs, grid, scale, at, resamples=1000, rng_seed=1):
     """How much of the spread between the heights' seed means is sampling noise of a finite
     ensemble: the standard error of each height's mean at the worst Δw (sample standard deviation
     of its runs / sqrt(n)), the spread that pure noise of that size gives for this many heights
@@ -402,7 +402,7 @@ def ensemble(out, platens='paper', max_seeds=50):
         sub = [wq for wq in grid if wq <= frac * reach]
         ws, wa = max_difference(means, sub, scale)
         print('  on 5 … %.0f µm: %.3f σ_peak (at %s µm)' % (frac * reach * 1e6, ws, '%.0f' % (wa * 1e6) if wa else '-'))
-    spread_uncertainty(runs, grid, scale, worst, at)
+    spread_uncertainty(runs, grid, scale, at)
     seeds = sorted(set.intersection(*[set(r['seed'] for r in rs) for rs in runs.values()]))
     singles = []
     for k in seeds:

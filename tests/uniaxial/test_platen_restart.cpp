@@ -259,7 +259,7 @@ TEST_CASE("hinged platens turn freely without doing work and stay level on a sym
     double worst = 0.0;
     for (const auto& row : h.rows)
       worst = std::max({worst, std::abs(row[h.column("rotation_top")]), std::abs(row[h.column("rotation_bottom")])});
-    CHECK(worst < 1e-12); // against φ ≈ 1e-4 rad in the cracking case below
+    CHECK(worst < 1e-12); // against φ ≈ 1e-3 rad in the cracking case below
   }
   const csv::Table hinged = run("scatter", "  platen_rotation: free\n  stop_stress_fraction: 0.05\n", scatter);
   const double phi_top = last(hinged, "rotation_top"), phi_bottom = last(hinged, "rotation_bottom");
