@@ -136,17 +136,19 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
     }
   }
   if (cfg.platen_hinge) {
-    if (g.mode[1] == DofMode::free || g.mode[2] == DofMode::velocity)
-      throw Error(ExitCode::bad_config, key + ": a hinged platen needs a prescribed y and fixed or free particle "
-                                              "rotations");
-    g.hinge_turns_members = g.mode[2] == DofMode::fixed;
+    // Members free sideways (or held only by platen friction, which needs a
+    // free x) would leave a rigid-body rotation of the specimen free: only
+    // glued rows may turn.
+    if (g.mode[1] == DofMode::free || g.mode[0] != DofMode::fixed || g.mode[2] != DofMode::fixed)
+      throw Error(ExitCode::bad_config, key + ": a hinged platen needs a prescribed y and glued members (x and "
+                                              "rotation fixed)");
     double m_sum = 0.0, mx_sum = 0.0;
     for (std::uint32_t i : g.members) m_sum += p.mass[i], mx_sum += p.mass[i] * position[i];
     const double xc = mx_sum / m_sum;
     for (std::uint32_t i : g.members) {
       g.hinge_arm.push_back(position[i] - xc);
       g.hinge_inertia += p.mass[i] * (position[i] - xc) * (position[i] - xc);
-      if (g.hinge_turns_members) g.hinge_inertia += p.inertia[i];
+      g.hinge_inertia += p.inertia[i];
     }
     if (!(g.hinge_inertia > 0.0))
       throw Error(ExitCode::bad_config, key + ": a hinged platen needs members at two different x positions");
@@ -160,10 +162,9 @@ void apply_platen_friction(Group& g, std::size_t n, const double* x, const doubl
   for (std::size_t m = 0; m < g.members.size(); ++m) {
     const std::size_t i = g.members[m];
     // Support force in y: what the platen adds so that the particle follows
-    // the prescribed acceleration, m·a_y = f_int,y + f_ext,y + N (on a hinged
-    // platen a_y includes the turning platen's a_m·φ̈).
-    const double a_member = g.hinge ? a_y + g.hinge_arm[m] * g.hinge_accel : a_y;
-    const double normal = mass[i] * a_member - f_int[n + i] - f_ext[n + i];
+    // the prescribed acceleration, m·a_y = f_int,y + f_ext,y + N. (A friction
+    // platen does not turn: uniaxial.platen_rotation = free is refused with it.)
+    const double normal = mass[i] * a_y - f_int[n + i] - f_ext[n + i];
     const double limit = g.friction * std::abs(normal);
     const double k = g.friction_stiffness[m];
     double& anchor = g.friction_anchor[m];

@@ -81,15 +81,13 @@ struct Group {
   // moment (the rotating boundary of a tension test; the paper's rows are
   // non-rotating). Member m's y is then
   //   y_m = y0_m + s(t) + φ·a_m,  a_m = x0_m − x_c  (small rotation),
-  // and, if the members' rotations are prescribed (a glued, restricted
-  // platen), θ_m = φ. φ obeys J φ̈ = M with J = Σ m_m a_m² (+ Σ I_m if they
-  // turn with it) and M = Σ a_m f_y,m (+ Σ moments on them); Σ m_m a_m = 0
+  // and, the members being glued (x and rotation fixed), θ_m = φ. φ obeys
+  // J φ̈ = M with J = Σ (m_m a_m² + I_m) and M = Σ (a_m f_y,m + M_m); Σ m_m a_m = 0
   // by the choice of x_c, so the platen's translation does not enter. The
   // members' x stay as prescribed (the row is one particle thick, so the
   // x shift −φ (y_m − y_c) of a turning row is left out). φ, φ̇, φ̈ are
   // advanced by velocity Verlet (state, checkpointed).
   bool hinge = false;
-  bool hinge_turns_members = false; // the members' rotation dofs follow φ
   std::vector<double> hinge_arm; // a_m per member, m
   double hinge_inertia = 0.0;    // J, kg·m²/m
   double hinge_angle = 0.0, hinge_rate = 0.0, hinge_accel = 0.0; // φ (rad), φ̇, φ̈
@@ -107,9 +105,7 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
 // force of the platen on the particle in y (from the interaction forces
 // `f_int`, the particle's mass and the prescribed y acceleration `a_y`);
 // beyond the limit the particle slides and the anchor a follows it. F_x acts
-// at the platen face, so it also exerts the moment −arm·F_x (on a hinged
-// platen the member's y acceleration is a_y + a_m·φ̈, with this step's φ̈
-// already computed). Adds to `f_ext`
+// at the platen face, so it also exerts the moment −arm·F_x. Adds to `f_ext`
 // (3N: x, y, θ blocks), so the solver's ledger counts its work as external,
 // and the matching accelerations to `acc` (which already hold the rest).
 void apply_platen_friction(Group& g, std::size_t n, const double* x, const double* f_int, const double* mass,

@@ -71,6 +71,9 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
          "contacts per particle assumed by the critical-step estimate where fewer are present", Range::at_least(0));
   s.real("stability.energy_factor", &c.energy_factor, 10.0, "1",
          "stop as unstable when the kinetic energy exceeds this multiple of the energy supplied (or the energy balance is off by a fifth of it)", Range::greater_than(1));
+  s.real("stability.energy_tolerance", &c.energy_tolerance, 0.01, "1",
+         "flag a run whose energy balance error at the end exceeds this fraction of the energy put in and taken "
+         "out (a warning in status.txt and on stderr; 0: off)", Range::at_least(0));
   s.real("stop.kinetic_energy_below", &c.stop_kinetic_energy, 0.0, "J/m",
          "stop early once the kinetic energy falls below this (0: off)", Range::at_least(0));
   s.real("stop.min_time", &c.stop_min_time, 0.0, "s", "earliest time for the kinetic-energy stop", Range::at_least(0));

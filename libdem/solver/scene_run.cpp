@@ -103,6 +103,19 @@ void remove_stale_temporaries(const std::string& dir) {
 }
 } // namespace
 
+std::string energy_balance_warning(double error, double scale, double tolerance) {
+  if (!(tolerance > 0.0)) return {};
+  const double relative = scale > 0.0 ? std::abs(error) / scale : (error != 0.0 ? INFINITY : 0.0);
+  if (relative <= tolerance) return {}; // a NaN error fails this test and is flagged
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "warning: the energy balance is off by %.3g %% of the energy put in and taken out (%.3e of %.3e J/m; "
+                "stability.energy_tolerance = %.3g %%): do not trust this run; a smaller time step, or a boundary "
+                "condition that leaves a rigid-body motion free, is the usual cause\n",
+                100.0 * relative, error, scale, 100.0 * tolerance);
+  return buf;
+}
+
 std::unique_ptr<Solver> make_scene_solver(const SceneConfig& cfg, const config::Schema& schema, ParticleMesh* mesh_out) {
   ParticleMesh mesh;
   try {
@@ -375,7 +388,9 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s at step %zu, t = %.6g s; energy balance error %.3e J/m\n", status.c_str(),
                 s.step_count(), s.time(), s.energy().balance_error());
-  write_file_atomically(dir + "status.txt", buf);
+  const std::string warning = energy_balance_warning(s.energy().balance_error(), s.energy_scale(), cfg.energy_tolerance);
+  write_file_atomically(dir + "status.txt", buf + warning);
+  if (!warning.empty()) std::fprintf(stderr, "%s: %s", tool_name.c_str(), warning.c_str());
   // The checkpoint's step depends on wall time: a finished run must not keep it.
   std::error_code removed;
   std::filesystem::remove(dir + kCheckpointFile, removed);

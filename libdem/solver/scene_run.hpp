@@ -27,4 +27,10 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
 // Loads RUN_DIR/config.yaml (the resolved config of the run) into `schema`.
 void load_restart_config(config::Schema& schema, const std::string& run_dir);
 
+// The line status.txt adds when a finished run's energy balance error is
+// more than `tolerance` of `scale` (Solver::energy_scale): the run is not to
+// be trusted (time step too large for the scene, or a mechanism). Empty when
+// within the tolerance or when the tolerance is 0.
+std::string energy_balance_warning(double error, double scale, double tolerance);
+
 } // namespace dem

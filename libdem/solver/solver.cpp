@@ -237,14 +237,14 @@ void Solver::advance_hinges(double a_y_of_group_time, Group& grp, bool within_st
   for (std::size_t m = 0; m < grp.members.size(); ++m) {
     const std::size_t dof = n_ + grp.members[m];
     moment += grp.hinge_arm[m] * (f_int_[dof] + f_ext_[dof]);
-    if (grp.hinge_turns_members) moment += f_int_[dof + n_] + f_ext_[dof + n_]; // the θ dof
+    moment += f_int_[dof + n_] + f_ext_[dof + n_]; // the θ dof (glued members turn with the platen)
   }
   const double accel = moment / grp.hinge_inertia;
   if (within_step) grp.hinge_rate += 0.5 * dt_ * (accel - grp.hinge_accel);
   grp.hinge_accel = accel;
   for (std::size_t m = 0; m < grp.members.size(); ++m) {
     accel_[n_ + grp.members[m]] = a_y_of_group_time + grp.hinge_arm[m] * accel;
-    if (grp.hinge_turns_members) accel_[2 * n_ + grp.members[m]] = accel;
+    accel_[2 * n_ + grp.members[m]] = accel;
   }
 }
 
@@ -258,7 +258,7 @@ void Solver::impose_kinematics(double t) {
       const double v = moving ? grp.profile[c].velocity(t) : 0.0;
       const double a = moving ? grp.profile[c].acceleration(t) : 0.0;
       // + the hinged platen's rotation (kinematics.hpp): y by φ·a_m, θ by φ.
-      const bool hinged_y = c == 1 && grp.hinge, hinged_theta = c == 2 && grp.hinge_turns_members;
+      const bool hinged_y = c == 1 && grp.hinge, hinged_theta = c == 2 && grp.hinge;
       for (std::size_t m = 0; m < grp.members.size(); ++m) {
         const std::size_t dof = static_cast<std::size_t>(c) * n_ + grp.members[m];
         const double arm = hinged_y ? grp.hinge_arm[m] : hinged_theta ? 1.0 : 0.0;
@@ -570,9 +570,8 @@ void Solver::gather_forces(double t, bool within_step) {
     }
     reactions_[g] = r;
   }
-  // Hinged platens before the platen friction: the friction's normal force
-  // needs the members' y accelerations, φ̈ included (the friction adds no y
-  // force, so φ̈ does not depend on it).
+  // Hinged platens (glued rows; a group is never both hinged and a friction
+  // platen, kinematics.cpp).
   for (Group& grp : groups_)
     if (grp.hinge)
       advance_hinges(grp.mode[1] == DofMode::velocity ? grp.profile[1].acceleration(t) : 0.0, grp, within_step);
@@ -664,8 +663,8 @@ StepResult Solver::account_energy() {
                                                                 energy_.external_work);
   // An energy balance off by energy_factor/5 (default 2) times everything put in is also a
   // blow-up (the kinetic energy may already have left with flying particles).
-  const double scale = supplied + std::abs(energy_.gravity_work) + std::abs(energy_.prescribed_work) +
-                       std::abs(energy_.external_work);
+  const double scale = energy_scale() + std::max(0.0, energy_.gravity_work + energy_.prescribed_work +
+                                                     energy_.external_work);
   const bool balance_broken = scale > 1e-30 && std::abs(energy_.balance_error()) > 0.2 * settings_.energy_factor * scale;
   if ((energy_.kinetic > settings_.energy_factor * supplied && energy_.kinetic > 1e-30) || balance_broken) {
     std::size_t fastest = 0;
@@ -681,6 +680,12 @@ StepResult Solver::account_energy() {
     r = {false, buf};
   }
   return r;
+}
+
+double Solver::energy_scale() const {
+  refresh_initial_energy();
+  return energy_supplied0_ + std::abs(energy_.gravity_work) + std::abs(energy_.prescribed_work) +
+         std::abs(energy_.external_work);
 }
 
 void Solver::estimate_critical_time_step() {

@@ -139,6 +139,10 @@ public:
     refresh_initial_energy();
     return energy_;
   }
+  // What the energy balance error is measured against: the energy supplied
+  // at the start (kinetic, bond elastic, initial overlaps) plus the
+  // magnitudes of the gravity, prescribed and external works.
+  double energy_scale() const;
   std::size_t contact_count() const { return contacts_; }
   std::size_t candidate_count() const { return keys_.size(); }
   const std::vector<Group>& groups() const { return groups_; }

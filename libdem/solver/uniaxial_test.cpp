@@ -29,7 +29,7 @@ void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c) {
          "fixed: each boundary row moves as a whole without turning (the paper's strain-driven rows: non-rotating "
          "platens); free: hinged platens that turn freely about the row's mass centre, so they transmit no moment "
          "(history.csv gains rotation_top, rotation_bottom); needs platen restricted (glued: the row's particles turn with "
-         "the platen) or friction",
+         "the platen)",
          {"fixed", "free"});
   s.real("uniaxial.platen_friction", &c.platen_friction, 0.0, "1",
          "platen = friction: Coulomb coefficient mu between platen and boundary particles, |F_x| <= mu |N| with N the "
@@ -78,11 +78,15 @@ void validate_uniaxial_config(const config::Schema& s, const UniaxialConfig& c, 
     s.fail("uniaxial.platen_friction", "must be positive for platen = friction (0 is the unrestricted platen)");
   if (c.platen != "friction" && c.platen_friction > 0.0)
     s.fail("uniaxial.platen_friction", "is set but uniaxial.platen is '" + c.platen + "' (use platen: friction)");
-  // Free x and free turning platens at both ends leave the specimen free to
-  // turn as a rigid body (nothing resists it): a mechanism, refused.
-  if (c.platen_rotation == "free" && c.platen == "unrestricted")
-    s.fail("uniaxial.platen_rotation", "free (hinged platens) needs the rows held sideways: platen restricted (glued) "
-                                       "or friction; with unrestricted rows the specimen could turn as a rigid body");
+  // Turning platens at both ends leave the specimen free to turn as a rigid
+  // body unless the rows are held sideways. Friction holds them only up to
+  // μ|N|, which vanishes at the start and after the failure: measured on the
+  // 40 × 20 cm tension plate with μ = 0.05, two of five specimens turned by
+  // 0.04 rad as a whole and one's energy balance error grew exponentially to
+  // 3 % of the work (docs/uniaxial.md). So only glued rows may turn.
+  if (c.platen_rotation == "free" && c.platen != "restricted")
+    s.fail("uniaxial.platen_rotation", "free (hinged platens) needs the rows held sideways: platen restricted (glued); "
+                                       "with " + c.platen + " rows the specimen could turn as a rigid body");
   for (const GroupConfig& g : user_groups)
     if (g.name == "top" || g.name == "bottom")
       s.fail("groups", "group name '" + g.name + "' is taken by the uniaxial test's boundary rows");

@@ -3,11 +3,14 @@
 // written.
 #include "libdem/core/output.hpp"
 #include "libdem/io/vtk_xml.hpp"
+#include "libdem/solver/scene_run.hpp"
 #include "libdem/solver/snapshot.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <unistd.h>
@@ -91,6 +94,33 @@ TEST_CASE("dem-solve writes a complete run directory", "[solver][tool]") {
   const std::string before = read_file(dir + "/final.dsnap");
   REQUIRE(run("--config " + cfg + " --set output.run_dir=" + dir + pin + " --force").code == 0);
   CHECK(read_file(dir + "/final.dsnap") == before);
+}
+
+TEST_CASE("a run whose energy balance is off by more than stability.energy_tolerance says so", "[solver][tool]") {
+  // The function: relative to the scale, strictly above the tolerance; 0 is off.
+  CHECK(energy_balance_warning(0.005, 1.0, 0.01).empty());
+  CHECK(energy_balance_warning(-0.0101, 1.0, 0.01).find("off by 1.01 %") != std::string::npos);
+  CHECK(energy_balance_warning(0.5, 1.0, 0.0).empty());
+  CHECK_FALSE(energy_balance_warning(NAN, 1.0, 0.01).empty()); // a NaN ledger is flagged, not passed
+  CHECK_FALSE(energy_balance_warning(1e-9, 0.0, 0.01).empty());
+  // End to end: the settling scene closes its ledger to ≈ 1e-5 of the energy
+  // put in (docs/solver.md), so the default 1 % stays silent and a tolerance
+  // of 1e-12 must flag it, in status.txt (second line) and on stderr.
+  const std::string mesh = good_mesh();
+  const std::string dir = kTmp + "/run_ledger";
+  const std::string cfg = write_scene("ledger", scene(mesh));
+  const std::string pin = " --set integrator.scheme=gear6 --set time.dt_fraction=0.1 --force";
+  REQUIRE(run("--config " + cfg + " --set output.run_dir=" + dir + pin).code == 0);
+  const std::string quiet = read_file(dir + "/status.txt");
+  CHECK(std::count(quiet.begin(), quiet.end(), '\n') == 1);
+  CHECK(quiet.find("warning") == std::string::npos);
+  const Run r = run("--config " + cfg + " --set output.run_dir=" + dir + pin + " --set stability.energy_tolerance=1e-12");
+  CHECK(r.code == 0); // a warning, not a failure: the files are written
+  CHECK(r.err.find("warning: the energy balance is off by") != std::string::npos);
+  const std::string flagged = read_file(dir + "/status.txt");
+  CHECK(flagged.rfind(quiet, 0) == 0); // the first line is unchanged
+  CHECK(flagged.find("\nwarning: the energy balance is off by") != std::string::npos);
+  CHECK(flagged.find("stability.energy_tolerance = 1e-10 %") != std::string::npos);
 }
 
 TEST_CASE("dem-solve rejects bad input with a clear error and writes nothing", "[solver][tool]") {

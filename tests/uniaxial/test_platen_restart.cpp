@@ -88,14 +88,6 @@ TEST_CASE("platen friction: stick spring up to mu|N|, slip moves the anchor, mom
   CHECK(apply(7.0e-4) == Approx(100.0));   // reversal: sticks again about the new anchor
   CHECK(apply(5.0e-4) == Approx(limit));   // and slides the other way
   CHECK(g.friction_anchor[0] == Approx(5.0e-4 + limit / 1.0e6));
-  // On a hinged platen the member's y acceleration includes a_m·φ̈: with
-  // a_m = 0.1 m and φ̈ = 4000 rad/s², m·a_m·φ̈ = 100 N/m more support, so
-  // N = 0.25·400 − 1000 = −900 N/m and the slip limit is 0.2·900.
-  g.hinge = true;
-  g.hinge_arm = {0.1};
-  g.hinge_accel = 4000.0;
-  g.friction_anchor = {0.0};
-  CHECK(apply(1.0e-3) == Approx(-0.2 * 900.0));
 }
 
 TEST_CASE("friction platen in a compression run: sticks below 2·mu·N, slides with Coulomb's law above",
@@ -310,5 +302,8 @@ TEST_CASE("bad platen and column input: one-line error naming the key, nothing w
   expect("columns", "  gauge_columns: 40\n", "uniaxial.gauge_columns");
   // Free-turning platens on rows free sideways: the specimen could turn as a rigid body.
   expect("hinge_unrestricted", "  platen_rotation: free\n", "uniaxial.platen_rotation: free (hinged platens) needs");
+  // Friction holds the rows sideways only up to μ|N|, nothing at N = 0.
+  expect("hinge_friction", "  platen: friction\n  platen_friction: 0.05\n  platen_rotation: free\n",
+         "with friction rows the specimen could turn as a rigid body");
   expect("hinge_word", "  platen: restricted\n  platen_rotation: hinged\n", "uniaxial.platen_rotation");
 }
