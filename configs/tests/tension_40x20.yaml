@@ -13,7 +13,9 @@ gravity: [0.0, 0.0]      # off for the plate tests
 integrator:
   scheme: gear6          # as in the paper
 time:
-  dt: 5.0e-7             # s, the paper's time step
+  dt: 5.0e-7             # s, the paper's time step (Gear 6 at ≈ 3 × its estimated Δt_crit: in long
+                         # softened tails 2 of 120 ensemble specimens drifted past 1 % of the
+                         # work; halve it for seed ensembles, docs/uniaxial.md)
   end: 0.15              # s; a stop condition normally ends the run first
 uniaxial:
   enabled: true

@@ -151,6 +151,14 @@ def crack_width_columns_all(h, threshold, gauge_overlap=4):
     return chosen, [sum(v) / len(v) for v in zip(*cols)]
 
 
+def ledger_error(h):
+    """Largest |energy balance error| / prescribed work over a run, on the rows where the work is
+    above 1e-3 of its final value (before, both are at the rounding level)."""
+    w = h['prescribed_work']
+    wmax = max(w)
+    return max(abs(a) / b for a, b in zip(h['energy_error'], w) if b > 1e-3 * wmax)
+
+
 def max_difference(curves, grid, scale):
     """Largest spread (max − min) of the stress at equal Δw over `grid`, in units of `scale`;
     each curve is (w, s) from its peak on; only points where at least two curves exist count."""
@@ -184,9 +192,7 @@ def main(out):
         post_e, post_s = e[ip:], s[ip:]
         e8, e4 = interp(post_s, post_e, 0.8 * peak), interp(post_s, post_e, 0.4 * peak)
         slope = (0.4 * peak - 0.8 * peak) / (e4 - e8) if e8 is not None and e4 is not None and e4 != e8 else float('nan')
-        w = h['prescribed_work']
-        wmax = max(w)
-        err = max(abs(a) / b for a, b in zip(h['energy_error'], w) if b > 1e-3 * wmax)
+        err = ledger_error(h)
         snap = snapshot(d + '/final.dsnap')
         pts = broken_bond_points(snap)
         ys = sorted(p[1] for p in pts)
@@ -255,9 +261,7 @@ def main(out):
         ip = min(range(len(s)), key=lambda i: s[i])
         br = h['bonds_broken']
         yl = h['bonds_yielding']
-        w = h['prescribed_work']
-        wmax = max(w)
-        err = max(abs(a) / b for a, b in zip(h['energy_error'], w) if b > 1e-3 * wmax)
+        err = ledger_error(h)
         # Broken bonds at 80 % of the peak on the rising branch: damage before the peak.
         i80 = next(i for i in range(ip + 1) if s[i] <= 0.8 * s[ip])
         print('%s: peak %.3f MPa at strain %.3e; broken at 0.8 peak (pre-peak) %d, at peak %d, at the end %d '
@@ -362,7 +366,7 @@ def ensemble(out, platens='paper', max_seeds=50):
                 continue
             picked, _ = crack_width_columns_all(h, CRACK_THRESHOLD)
             runs.setdefault(hgt, []).append(dict(seed=k, peak=s[ip], w=w[ip:], s=s[ip:], chosen=chosen,
-                                                 two=sum(1 for p in picked if len(p) > 1)))
+                                                 two=sum(1 for p in picked if len(p) > 1), ledger=ledger_error(h)))
     if not runs:
         print('\n## Seed ensemble: no runs under %s' % base)
         return None
@@ -376,6 +380,13 @@ def ensemble(out, platens='paper', max_seeds=50):
         bands = sorted(max(r['chosen']) - min(r['chosen']) for r in rs)
         print('40x%d | %d | %.4f | %.1f | %d | %d' % (hgt, len(rs), m / 1e6, 100 * cv,
                                                    sum(1 for r in rs if r['two'] > 0), bands[len(bands) // 2]))
+    # Issue 5: the energy balance within 1 % of the work throughout each run.
+    off = [(hgt, r['seed'], r['ledger']) for hgt, rs in runs.items() for r in rs if r['ledger'] > 0.01]
+    worst_ok = max((r['ledger'] for rs in runs.values() for r in rs if r['ledger'] <= 0.01), default=0.0)
+    print('energy balance: %d of %d runs off by more than 1 %% of the work%s; the others within %.1e' % (
+        len(off), sum(len(rs) for rs in runs.values()),
+        (' (' + ', '.join('40x%d seed %d: %.1f %%' % (hh, k, 100 * e) for hh, k, e in off) + ')') if off else '',
+        worst_ok))
     allpk = [r['peak'] for rs in runs.values() for r in rs]
     scale = sum(allpk) / len(allpk)
     reach = min(max(r['w']) for rs in runs.values() for r in rs)

@@ -11,6 +11,9 @@
 # restricted (rows glued, non-rotating) or hinged (rows glued to platens that turn freely,
 # uniaxial.platen_rotation = free); the latter two in out/uniaxial/ensemble_<PLATENS>.
 # HEIGHTS (environment) limits the plates, e.g. HEIGHTS="20 40 72"; default all six.
+# EXTRA_SETS (environment) adds dem-solve overrides to every run, TAG then names the output
+# out/uniaxial/ensemble[_<PLATENS>]_<TAG>, e.g. EXTRA_SETS="--set time.dt=2.5e-7" TAG=dt_half
+# (analyse.py … --ensemble dt_half, or restricted_dt_half).
 # A run whose status.txt exists is not repeated; one thread per run.
 set -eu
 BUILD=${1:-build/release}
@@ -24,6 +27,8 @@ case "$PLATENS" in
   hinged) OUT=out/uniaxial/ensemble_hinged; SETS="--set uniaxial.platen=restricted --set uniaxial.platen_rotation=free" ;;
   *) echo "run_ensemble.sh: PLATENS must be paper, restricted or hinged, not '$PLATENS'" >&2; exit 2 ;;
 esac
+EXTRA_SETS=${EXTRA_SETS:-}
+if [ -n "${TAG:-}" ]; then OUT=${OUT}_$TAG; fi
 mkdir -p "$OUT" out/uniaxial/ensemble/mesh
 one() { # height seed
   h=$1; s=$2
@@ -34,7 +39,7 @@ one() { # height seed
     --set output.file="$PWD/$mesh" --force > "$dir.mesh.log" 2>&1
   nice -n 5 "$BUILD/bin/dem-solve" --config configs/tests/tension_40x$h.yaml --force --set run.threads=1 \
     --set run.seed=$s --set mesh.file="$PWD/$mesh" --set output.progress=false --set output.snapshot_every=0 \
-    $SETS --set output.run_dir="$PWD/$dir" > "$dir.log" 2>&1 || echo "FAILED: plate 40x$h seed $s ($dir.log)"
+    $SETS $EXTRA_SETS --set output.run_dir="$PWD/$dir" > "$dir.log" 2>&1 || echo "FAILED: plate 40x$h seed $s ($dir.log)"
 }
 jobs=""
 for s in $(seq 1 "$N"); do
