@@ -319,6 +319,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   const auto wall0 = std::chrono::steady_clock::now();
   auto last_print = wall0;
   std::string status = "completed: reached time.end";
+  bool ledger_warned = false; // the running ledger check has spoken
   int code = 0;
   while (s.step_count() < total_steps) {
     const StepResult r = s.step();
@@ -340,6 +341,17 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
     if (step % static_cast<std::size_t>(cfg.history_every) == 0 || last || stop) {
       history.row(s);
       take_last_good();
+      // The ledger check of the end (below), once during the run as well, on
+      // stderr only: a slow growth (Gear 6 beyond its limit) shows long
+      // before the run ends, and the user may stop it.
+      if (!ledger_warned && !last && !stop) {
+        const std::string w = energy_balance_warning(s.energy().balance_error(), s.energy_scale(), cfg.energy_tolerance);
+        if (!w.empty()) {
+          ledger_warned = true;
+          if (progress) std::fprintf(stderr, "\n");
+          std::fprintf(stderr, "%s: step %zu: %s", tool_name.c_str(), step, w.c_str());
+        }
+      }
       if (uniaxial && !uniaxial->stop_reason().empty() && !stop) {
         stop = true;
         status = uniaxial->stop_reason();

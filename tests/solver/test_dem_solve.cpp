@@ -116,7 +116,12 @@ TEST_CASE("a run whose energy balance is off by more than stability.energy_toler
   CHECK(quiet.find("warning") == std::string::npos);
   const Run r = run("--config " + cfg + " --set output.run_dir=" + dir + pin + " --set stability.energy_tolerance=1e-12");
   CHECK(r.code == 0); // a warning, not a failure: the files are written
-  CHECK(r.err.find("warning: the energy balance is off by") != std::string::npos);
+  // On stderr: once during the run, at the first history row past the
+  // tolerance (step 50 here), and once at the end.
+  const std::string err = read_file(kTmp + "/stderr.txt");
+  CHECK(err.rfind("dem-solve: step 50: warning: the energy balance is off by", 0) == 0);
+  CHECK(err.find("\ndem-solve: warning: the energy balance is off by") != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 2);
   const std::string flagged = read_file(dir + "/status.txt");
   CHECK(flagged.rfind(quiet, 0) == 0); // the first line is unchanged
   CHECK(flagged.find("\nwarning: the energy balance is off by") != std::string::npos);
