@@ -40,6 +40,8 @@ one() { # height seed
   nice -n 5 "$BUILD/bin/dem-solve" --config configs/tests/tension_40x$h.yaml --force --set run.threads=1 \
     --set run.seed=$s --set mesh.file="$PWD/$mesh" --set output.progress=false --set output.snapshot_every=0 \
     $SETS $EXTRA_SETS --set output.run_dir="$PWD/$dir" > "$dir.log" 2>&1 || echo "FAILED: plate 40x$h seed $s ($dir.log)"
+  # dem-solve's ledger check (stability.energy_tolerance): the run finished but is not to be trusted.
+  if grep -q '^warning:' "$dir/status.txt" 2>/dev/null; then echo "WARNING: plate 40x$h seed $s: $(grep '^warning:' "$dir/status.txt")"; fi
 }
 jobs=""
 for s in $(seq 1 "$N"); do
