@@ -74,6 +74,11 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
   s.real("stability.energy_tolerance", &c.energy_tolerance, 0.01, "1",
          "flag a run whose energy balance error at the end exceeds this fraction of the energy put in and taken "
          "out (a warning in status.txt and on stderr; 0: off)", Range::at_least(0));
+  s.text("stability.energy_action", &c.energy_action, "warn",
+         "past stability.energy_tolerance: warn (stderr at the first history row past it, status.txt at the end) or "
+         "stop the run there as unstable (exit 6, status.txt, snapshot_last_good.dsnap: for ensembles and "
+         "Makefile-driven studies)",
+         {"warn", "stop"});
   s.real("stop.kinetic_energy_below", &c.stop_kinetic_energy, 0.0, "J/m",
          "stop early once the kinetic energy falls below this (0: off)", Range::at_least(0));
   s.real("stop.min_time", &c.stop_min_time, 0.0, "s", "earliest time for the kinetic-energy stop", Range::at_least(0));

@@ -42,7 +42,8 @@ struct SceneConfig {
   double end_time = 0.0;           // s
   double assumed_contacts = 4.0;
   double energy_factor = 10.0;
-  double energy_tolerance = 0.01; // ledger error / energy scale above which a finished run is flagged
+  double energy_tolerance = 0.01; // ledger error / energy scale above which a run is flagged
+  std::string energy_action = "warn"; // warn | stop (as unstable) once past energy_tolerance
   double stop_kinetic_energy = 0.0; // J/m, 0 = off
   double stop_min_time = 0.0;       // s
   std::string run_dir;

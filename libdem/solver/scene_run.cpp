@@ -321,16 +321,20 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   std::string status = "completed: reached time.end";
   bool ledger_warned = false; // the running ledger check has spoken
   int code = 0;
+  // An unstable run (the solver's blow-up test, or the ledger check with
+  // stability.energy_action = stop) keeps the state of the last history row
+  // before it, says why in status.txt and history.csv, and exits 6.
+  auto stop_unstable = [&](const std::string& message) {
+    write_file_atomically(dir + "snapshot_last_good.dsnap", last_good_bytes());
+    history.text += "# unstable: " + message + "\n";
+    write_file_atomically(dir + "history.csv", history.text);
+    write_file_atomically(dir + "status.txt", "unstable: " + message + "\n");
+    if (progress) std::fprintf(stderr, "\n");
+    throw Error(ExitCode::unstable, message + " (last good state: " + dir + "snapshot_last_good.dsnap)");
+  };
   while (s.step_count() < total_steps) {
     const StepResult r = s.step();
-    if (!r.ok) {
-      write_file_atomically(dir + "snapshot_last_good.dsnap", last_good_bytes());
-      history.text += "# unstable: " + r.message + "\n";
-      write_file_atomically(dir + "history.csv", history.text);
-      write_file_atomically(dir + "status.txt", "unstable: " + r.message + "\n");
-      if (progress) std::fprintf(stderr, "\n");
-      throw Error(ExitCode::unstable, r.message + " (last good state: " + dir + "snapshot_last_good.dsnap)");
-    }
+    if (!r.ok) stop_unstable(r.message);
     const std::size_t step = s.step_count();
     const bool last = step == total_steps;
     bool stop = false;
@@ -340,18 +344,28 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
     }
     if (step % static_cast<std::size_t>(cfg.history_every) == 0 || last || stop) {
       history.row(s);
-      take_last_good();
-      // The ledger check of the end (below), once during the run as well, on
-      // stderr only: a slow growth (Gear 6 beyond its limit) shows long
-      // before the run ends, and the user may stop it.
-      if (!ledger_warned && !last && !stop) {
+      // The ledger check of the end (below) at every row as well: a slow
+      // growth (Gear 6 beyond its limit) shows long before the run ends.
+      // Reported once on stderr, or the run stops here (energy_action =
+      // stop) with the previous row's state as the last good one.
+      if (!ledger_warned) {
         const std::string w = energy_balance_warning(s.energy().balance_error(), s.energy_scale(), cfg.energy_tolerance);
-        if (!w.empty()) {
+        if (!w.empty() && cfg.energy_action == "stop") {
+          char why[256];
+          std::snprintf(why, sizeof why,
+                        "step %zu (t = %.6g s): energy balance off by %.3g %% of the energy put in and taken out "
+                        "(stability.energy_tolerance = %.3g %%, energy_action = stop)",
+                        step, s.time(), 100.0 * std::abs(s.energy().balance_error()) / s.energy_scale(),
+                        100.0 * cfg.energy_tolerance);
+          stop_unstable(why);
+        }
+        if (!w.empty() && !last && !stop) {
           ledger_warned = true;
           if (progress) std::fprintf(stderr, "\n");
           std::fprintf(stderr, "%s: step %zu: %s", tool_name.c_str(), step, w.c_str());
         }
       }
+      take_last_good();
       if (uniaxial && !uniaxial->stop_reason().empty() && !stop) {
         stop = true;
         status = uniaxial->stop_reason();

@@ -126,6 +126,20 @@ TEST_CASE("a run whose energy balance is off by more than stability.energy_toler
   CHECK(flagged.rfind(quiet, 0) == 0); // the first line is unchanged
   CHECK(flagged.find("\nwarning: the energy balance is off by") != std::string::npos);
   CHECK(flagged.find("stability.energy_tolerance = 1e-10 %") != std::string::npos);
+  // energy_action = stop: the first history row past the tolerance ends the
+  // run as unstable (exit 6), with the row before it as the last good state.
+  const Run stopped = run("--config " + cfg + " --set output.run_dir=" + dir + pin +
+                          " --set stability.energy_tolerance=1e-12 --set stability.energy_action=stop");
+  CHECK(stopped.code == 6);
+  CHECK(stopped.err.find("step 50 (t = ") != std::string::npos);
+  CHECK(read_file(dir + "/status.txt").rfind("unstable: step 50 (t = ", 0) == 0);
+  CHECK(read_file(dir + "/status.txt").find("energy_action = stop") != std::string::npos);
+  CHECK(read_file(dir + "/history.csv").find("\n# unstable: step 50 ") != std::string::npos);
+  CHECK(Snapshot::decode(read_file(dir + "/snapshot_last_good.dsnap"), "last good").i64("step", 1).at(0) == 0);
+  const Run bad = run("--config " + cfg + " --set output.run_dir=" + kTmp + "/run_ledger_bad" + pin +
+                      " --set stability.energy_action=abort");
+  CHECK(bad.code == 3);
+  CHECK(bad.err.find("stability.energy_action") != std::string::npos);
 }
 
 TEST_CASE("dem-solve rejects bad input with a clear error and writes nothing", "[solver][tool]") {
