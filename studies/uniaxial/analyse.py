@@ -349,8 +349,9 @@ def ensemble(out, platens='paper', max_seeds=50):
     Per height the seed-mean stress–Δw curve (column gauges, each run from its peak on, on the Δw
     range every run of the ensemble reaches); the largest spread between the heights' mean curves,
     in units of the mean peak, against the spread of single realisations (one seed per height);
-    the crack count per run (columns with a second crack, crack_width_columns_all) and the band
-    of the crack across the width (range of the chosen gauges' centres)."""
+    the crack count per run (columns with a second crack, crack_width_columns_all), how many columns
+    the crack has crossed, and its band across them (range of the chosen gauges' centres over the
+    cracked columns)."""
     base = os.path.join(out, 'ensemble' if platens == 'paper' else 'ensemble_' + platens)
     runs = {}
     for hgt in HEIGHTS:
@@ -365,21 +366,30 @@ def ensemble(out, platens='paper', max_seeds=50):
             if w is None:
                 continue
             picked, _ = crack_width_columns_all(h, CRACK_THRESHOLD)
+            # The crack's columns: those whose chosen gauge opened past the threshold (a crack that
+            # has not crossed the width leaves the others at the noise level, where the largest
+            # gauge is anywhere).
+            cracked = [g for c, g in enumerate(chosen) if h['col%d_gauge_%d_inelastic' % (c, g)][-1] > CRACK_THRESHOLD]
             runs.setdefault(hgt, []).append(dict(seed=k, peak=s[ip], w=w[ip:], s=s[ip:], chosen=chosen,
+                                                 cracked=cracked, columns=len(chosen),
                                                  two=sum(1 for p in picked if len(p) > 1), ledger=ledger_error(h)))
     if not runs:
         print('\n## Seed ensemble: no runs under %s' % base)
         return None
     print('\n## Seed ensemble, platens: %s (run_ensemble.sh; column gauges, inelastic)' % platens)
-    print('plate | seeds | peak mean [MPa] | peak CV [%] | runs with a column crossed by two cracks | '
-          'crack band across the width, median over the runs [gauge steps]')
+    print('plate | seeds | peak mean [MPa] | peak CV [%%] | runs with a column crossed by two cracks | '
+          'columns cracked (> %.0f µm) at the stop, mean | crack band over its columns, median / max over the '
+          'runs [gauge steps] | runs with the crack within one gauge length' % (CRACK_THRESHOLD * 1e6))
     for hgt, rs in runs.items():
         pk = [r['peak'] for r in rs]
         m = sum(pk) / len(pk)
         cv = math.sqrt(sum((x - m) ** 2 for x in pk) / (len(pk) - 1)) / m if len(pk) > 1 else 0.0
-        bands = sorted(max(r['chosen']) - min(r['chosen']) for r in rs)
-        print('40x%d | %d | %.4f | %.1f | %d | %d' % (hgt, len(rs), m / 1e6, 100 * cv,
-                                                   sum(1 for r in rs if r['two'] > 0), bands[len(bands) // 2]))
+        bands = sorted(max(r['cracked']) - min(r['cracked']) if r['cracked'] else 0 for r in rs)
+        frac = sum(len(r['cracked']) / r['columns'] for r in rs) / len(rs)
+        # Gauge steps are l_me / 4 (run_ensemble.sh's configs): within 4 steps = within one gauge.
+        print('40x%d | %d | %.4f | %.1f | %d | %.2f | %d / %d | %d' % (
+            hgt, len(rs), m / 1e6, 100 * cv, sum(1 for r in rs if r['two'] > 0), frac, bands[len(bands) // 2],
+            bands[-1], sum(1 for b in bands if b <= 4)))
     # Issue 5: the energy balance within 1 % of the work throughout each run.
     off = [(hgt, r['seed'], r['ledger']) for hgt, rs in runs.items() for r in rs if r['ledger'] > 0.01]
     worst_ok = max((r['ledger'] for rs in runs.values() for r in rs if r['ledger'] <= 0.01), default=0.0)
