@@ -103,9 +103,13 @@ void remove_stale_temporaries(const std::string& dir) {
 }
 } // namespace
 
+double energy_balance_relative(double error, double scale) {
+  return scale > 0.0 ? std::abs(error) / scale : (error != 0.0 ? INFINITY : 0.0); // NaN stays NaN
+}
+
 std::string energy_balance_warning(double error, double scale, double tolerance) {
   if (!(tolerance > 0.0)) return {};
-  const double relative = scale > 0.0 ? std::abs(error) / scale : (error != 0.0 ? INFINITY : 0.0);
+  const double relative = energy_balance_relative(error, scale);
   if (relative <= tolerance) return {}; // a NaN error fails this test and is flagged
   char buf[320];
   std::snprintf(buf, sizeof buf,
@@ -349,14 +353,14 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
       // Reported once on stderr, or the run stops here (energy_action =
       // stop) with the previous row's state as the last good one.
       if (!ledger_warned) {
-        const std::string w = energy_balance_warning(s.energy().balance_error(), s.energy_scale(), cfg.energy_tolerance);
+        const double error = s.energy().balance_error(), scale = s.energy_scale();
+        const std::string w = energy_balance_warning(error, scale, cfg.energy_tolerance);
         if (!w.empty() && cfg.energy_action == "stop") {
           char why[256];
           std::snprintf(why, sizeof why,
                         "step %zu (t = %.6g s): energy balance off by %.3g %% of the energy put in and taken out "
                         "(stability.energy_tolerance = %.3g %%, energy_action = stop)",
-                        step, s.time(), 100.0 * std::abs(s.energy().balance_error()) / s.energy_scale(),
-                        100.0 * cfg.energy_tolerance);
+                        step, s.time(), 100.0 * energy_balance_relative(error, scale), 100.0 * cfg.energy_tolerance);
           stop_unstable(why);
         }
         if (!w.empty() && !last && !stop) {

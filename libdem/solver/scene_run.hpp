@@ -27,6 +27,10 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
 // Loads RUN_DIR/config.yaml (the resolved config of the run) into `schema`.
 void load_restart_config(config::Schema& schema, const std::string& run_dir);
 
+// |error| / scale of the energy ledger (infinite for a non-zero error at
+// zero scale, NaN for a NaN error).
+double energy_balance_relative(double error, double scale);
+
 // The line status.txt adds when a finished run's energy balance error is
 // more than `tolerance` of `scale` (Solver::energy_scale): the run is not to
 // be trusted (time step too large for the scene, or a mechanism). Empty when

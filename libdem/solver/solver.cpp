@@ -659,12 +659,11 @@ StepResult Solver::account_energy() {
     r = {false, buf};
     return r;
   }
-  const double supplied = energy_supplied0_ + std::max(0.0, energy_.gravity_work + energy_.prescribed_work +
-                                                                energy_.external_work);
+  const double positive_work = std::max(0.0, energy_.gravity_work + energy_.prescribed_work + energy_.external_work);
+  const double supplied = energy_supplied0_ + positive_work;
   // An energy balance off by energy_factor/5 (default 2) times everything put in is also a
   // blow-up (the kinetic energy may already have left with flying particles).
-  const double scale = energy_scale() + std::max(0.0, energy_.gravity_work + energy_.prescribed_work +
-                                                     energy_.external_work);
+  const double scale = energy_scale() + positive_work;
   const bool balance_broken = scale > 1e-30 && std::abs(energy_.balance_error()) > 0.2 * settings_.energy_factor * scale;
   if ((energy_.kinetic > settings_.energy_factor * supplied && energy_.kinetic > 1e-30) || balance_broken) {
     std::size_t fastest = 0;

@@ -159,6 +159,16 @@ def ledger_error(h):
     return max(abs(a) / b for a, b in zip(h['energy_error'], w) if b > 1e-3 * wmax)
 
 
+def post_peak_slope(h):
+    """Post-peak secant slope of the stress–strain curve between 0.8 and 0.4 of the peak on the
+    descending branch (Pa), NaN if the run does not get there."""
+    s, e = h['stress'], h['strain']
+    ip = max(range(len(s)), key=lambda i: s[i])
+    peak, post_e, post_s = s[ip], e[ip:], s[ip:]
+    e8, e4 = interp(post_s, post_e, 0.8 * peak), interp(post_s, post_e, 0.4 * peak)
+    return (0.4 * peak - 0.8 * peak) / (e4 - e8) if e8 is not None and e4 is not None and e4 != e8 else float('nan')
+
+
 def max_difference(curves, grid, scale):
     """Largest spread (max − min) of the stress at equal Δw over `grid`, in units of `scale`;
     each curve is (w, s) from its peak on; only points where at least two curves exist count."""
@@ -188,10 +198,7 @@ def main(out):
         dq = run_dir(out, 'tension_40x%d_rate_quarter' % hgt)
         if os.path.exists(dq + '/status.txt'):
             half = max(history(dq + '/history.csv')['stress'])
-        # Post-peak secant slope between 0.8 and 0.4 of the peak on the descending branch.
-        post_e, post_s = e[ip:], s[ip:]
-        e8, e4 = interp(post_s, post_e, 0.8 * peak), interp(post_s, post_e, 0.4 * peak)
-        slope = (0.4 * peak - 0.8 * peak) / (e4 - e8) if e8 is not None and e4 is not None and e4 != e8 else float('nan')
+        slope = post_peak_slope(h)
         err = ledger_error(h)
         snap = snapshot(d + '/final.dsnap')
         pts = broken_bond_points(snap)
@@ -344,15 +351,15 @@ def spread_uncertainty(runs, grid, scale, at, resamples=1000, rng_seed=1):
               at * 1e6, se, ', '.join('%.3f' % v for v in ses), k, noise_range, resamples, lo, hi))
 
 
-def ensemble(out, platens='paper', max_seeds=50):
-    """Seed ensemble of the tension plates (run_ensemble.sh: OUT/ensemble/tension_40x<h>_s<k>).
-    Per height the seed-mean stress–Δw curve (column gauges, each run from its peak on, on the Δw
-    range every run of the ensemble reaches); the largest spread between the heights' mean curves,
-    in units of the mean peak, against the spread of single realisations (one seed per height);
-    the crack count per run (columns with a second crack, crack_width_columns_all), how many columns
-    the crack has crossed, and its band across them (range of the chosen gauges' centres over the
-    cracked columns)."""
-    base = os.path.join(out, 'ensemble' if platens == 'paper' else 'ensemble_' + platens)
+def ensemble_dir(out, platens):
+    """run_ensemble.sh's output folder for PLATENS (paper, restricted, hinged, or with a _TAG)."""
+    return os.path.join(out, 'ensemble' if platens == 'paper' else 'ensemble_' + platens)
+
+
+def load_ensemble(base, max_seeds=50):
+    """{height: [run]} of the ensemble under `base`, each run a dict of its seed, peak, the stress–Δw
+    curve from the peak on (column gauges), the chosen and the cracked columns' gauges, the count of
+    columns crossed by two cracks, the post-peak slope and the ledger error."""
     runs = {}
     for hgt in HEIGHTS:
         for k in range(1, max_seeds + 1):
@@ -372,14 +379,64 @@ def ensemble(out, platens='paper', max_seeds=50):
             cracked = [g for c, g in enumerate(chosen) if h['col%d_gauge_%d_inelastic' % (c, g)][-1] > CRACK_THRESHOLD]
             runs.setdefault(hgt, []).append(dict(seed=k, peak=s[ip], w=w[ip:], s=s[ip:], chosen=chosen,
                                                  cracked=cracked, columns=len(chosen),
-                                                 two=sum(1 for p in picked if len(p) > 1), ledger=ledger_error(h)))
+                                                 two=sum(1 for p in picked if len(p) > 1), slope=post_peak_slope(h),
+                                                 ledger=ledger_error(h)))
+    return runs
+
+
+def seed_means(runs, grid):
+    """Per height (in the order of `runs`) the seed-mean stress at the Δw of `grid` where every run
+    has a value, as (Δw list, stress list)."""
+    means = []
+    for rs in runs.values():
+        ys = []
+        for wq in grid:
+            v = [interp(r['w'], r['s'], wq) for r in rs]
+            ys.append(sum(v) / len(v) if all(y is not None for y in v) else None)
+        pts = [(wq, y) for wq, y in zip(grid, ys) if y is not None]
+        means.append(([q for q, _ in pts], [y for _, y in pts]))
+    return means
+
+
+def compare_ensembles(out, a, b):
+    """Two ensembles of the same specimens (e.g. paper and dt_half): per height the peak means and the
+    largest difference of the seed-mean stress–Δw curves, in units of a's mean peak, on the Δw range
+    every run of both reaches."""
+    ra, rb = load_ensemble(ensemble_dir(out, a)), load_ensemble(ensemble_dir(out, b))
+    print('\n## Ensembles %s against %s' % (a, b))
+    print('plate | seeds | peak mean %s / %s [MPa] | max |difference| of the seed means [σ_peak] (Δw range)' % (a, b))
+    for hgt in HEIGHTS:
+        if hgt not in ra or hgt not in rb:
+            continue
+        scale = sum(r['peak'] for r in ra[hgt]) / len(ra[hgt])
+        reach = min(max(r['w']) for r in ra[hgt] + rb[hgt])
+        grid = [k * 1e-6 for k in range(5, int(reach * 1e6) + 1)]
+        (wa, sa), = seed_means({hgt: ra[hgt]}, grid)
+        (wb, sb), = seed_means({hgt: rb[hgt]}, grid)
+        diff = max((abs(interp(wb, sb, q) - y) for q, y in zip(wa, sa) if interp(wb, sb, q) is not None), default=0.0)
+        print('40x%d | %d / %d | %.5f / %.5f | %.1e (5 … %.0f µm)' % (
+            hgt, len(ra[hgt]), len(rb[hgt]), scale / 1e6, sum(r['peak'] for r in rb[hgt]) / len(rb[hgt]) / 1e6,
+            diff / scale, reach * 1e6))
+
+
+def ensemble(out, platens='paper', max_seeds=50):
+    """Seed ensemble of the tension plates (run_ensemble.sh: OUT/ensemble/tension_40x<h>_s<k>).
+    Per height the seed-mean stress–Δw curve (column gauges, each run from its peak on, on the Δw
+    range every run of the ensemble reaches); the largest spread between the heights' mean curves,
+    in units of the mean peak, against the spread of single realisations (one seed per height);
+    the crack count per run (columns with a second crack, crack_width_columns_all), how many columns
+    the crack has crossed, and its band across them (range of the chosen gauges' centres over the
+    cracked columns), the mean post-peak slope and the worst ledger error."""
+    base = ensemble_dir(out, platens)
+    runs = load_ensemble(base, max_seeds)
     if not runs:
         print('\n## Seed ensemble: no runs under %s' % base)
         return None
     print('\n## Seed ensemble, platens: %s (run_ensemble.sh; column gauges, inelastic)' % platens)
     print('plate | seeds | peak mean [MPa] | peak CV [%%] | runs with a column crossed by two cracks | '
           'columns cracked (> %.0f µm) at the stop, mean | crack band over its columns, median / max over the '
-          'runs [gauge steps] | runs with the crack within one gauge length' % (CRACK_THRESHOLD * 1e6))
+          'runs [gauge steps] | runs with the crack within one gauge length | post-peak secant slope 0.8→0.4 '
+          'σ_peak, mean [GPa] | max |energy error|/W' % (CRACK_THRESHOLD * 1e6))
     for hgt, rs in runs.items():
         pk = [r['peak'] for r in rs]
         m = sum(pk) / len(pk)
@@ -387,9 +444,11 @@ def ensemble(out, platens='paper', max_seeds=50):
         bands = sorted(max(r['cracked']) - min(r['cracked']) if r['cracked'] else 0 for r in rs)
         frac = sum(len(r['cracked']) / r['columns'] for r in rs) / len(rs)
         # Gauge steps are l_me / 4 (run_ensemble.sh's configs): within 4 steps = within one gauge.
-        print('40x%d | %d | %.4f | %.1f | %d | %.2f | %d / %d | %d' % (
+        slopes = [r['slope'] for r in rs if not math.isnan(r['slope'])]
+        print('40x%d | %d | %.4f | %.1f | %d | %.2f | %d / %d | %d | %.2f | %.1e' % (
             hgt, len(rs), m / 1e6, 100 * cv, sum(1 for r in rs if r['two'] > 0), frac, bands[len(bands) // 2],
-            bands[-1], sum(1 for b in bands if b <= 4)))
+            bands[-1], sum(1 for b in bands if b <= 4), sum(slopes) / max(1, len(slopes)) / 1e9,
+            max(r['ledger'] for r in rs)))
     # Issue 5: the energy balance within 1 % of the work throughout each run.
     off = [(hgt, r['seed'], r['ledger']) for hgt, rs in runs.items() for r in rs if r['ledger'] > 0.01]
     worst_ok = max((r['ledger'] for rs in runs.values() for r in rs if r['ledger'] <= 0.01), default=0.0)
@@ -401,14 +460,7 @@ def ensemble(out, platens='paper', max_seeds=50):
     scale = sum(allpk) / len(allpk)
     reach = min(max(r['w']) for rs in runs.values() for r in rs)
     grid = [k * 1e-6 for k in range(5, int(reach * 1e6) + 1)]
-    means = []
-    for hgt, rs in runs.items():
-        ys = []
-        for wq in grid:
-            v = [interp(r['w'], r['s'], wq) for r in rs]
-            ys.append(sum(v) / len(v) if all(y is not None for y in v) else None)
-        pts = [(wq, y) for wq, y in zip(grid, ys) if y is not None]
-        means.append(([q for q, _ in pts], [y for _, y in pts]))
+    means = seed_means(runs, grid)
     worst, at = max_difference(means, grid, scale)
     print('Δw range 5 … %.0f µm (reached by every run), 1 µm steps; mean peak %.4f MPa' % (reach * 1e6, scale / 1e6))
     print('seed-mean σ/σ_peak at equal Δw: Δw [µm] | ' + ' | '.join('40x%d' % hh for hh in runs))
@@ -436,7 +488,11 @@ def ensemble(out, platens='paper', max_seeds=50):
 
 
 if __name__ == '__main__':
-    if '--ensemble' in sys.argv:
+    if '--compare' in sys.argv:
+        # analyse.py OUT --compare A B   (two ensembles of run_ensemble.sh, e.g. paper dt_half)
+        k = sys.argv.index('--compare')
+        compare_ensembles(sys.argv[1] if k > 1 else 'out/uniaxial', sys.argv[k + 1], sys.argv[k + 2])
+    elif '--ensemble' in sys.argv:
         # analyse.py OUT --ensemble [PLATENS]   (PLATENS as in run_ensemble.sh: paper, restricted, hinged)
         k = sys.argv.index('--ensemble')
         ens_out = sys.argv[1] if k > 1 else 'out/uniaxial'
