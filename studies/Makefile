@@ -10,6 +10,9 @@
 #
 # Variables:
 #   VARIANT  quick (few particles, short runs; CI) or full (the paper's sizes)
+#   SETTINGS default (the scene configs' integrator and adaptive loading) or
+#            paper (Gear 6 at 5e-7 s; §5: the settings before issue 20), OUT
+#            and the report then get a -paper suffix (docs/time-to-solution.md)
 #   STUDIES  which study descriptions (names in descriptions/, without .yaml)
 #   OUT      output folder (default: <repo>/out/studies/<VARIANT>, ignored by git)
 #   BIN      folder of the four tools (default: <repo>/build/studies/bin)
@@ -19,8 +22,10 @@
 STUDIES_DIR := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
 ROOT        := $(abspath $(STUDIES_DIR)/..)
 VARIANT     ?= quick
+SETTINGS    ?= default
+SUFFIX      := $(if $(filter paper,$(SETTINGS)),-paper,)
 STUDIES     ?= tension_size compression_platens micro_compression micro_tension beams_vs_interfaces
-OUT         ?= $(ROOT)/out/studies/$(VARIANT)
+OUT         ?= $(ROOT)/out/studies/$(VARIANT)$(SUFFIX)
 BIN         ?= $(ROOT)/build/studies/bin
 RUN         ?=
 PYTHON      ?= /usr/bin/python3
@@ -30,11 +35,14 @@ DESCRIPTIONS := $(foreach s,$(STUDIES),$(STUDIES_DIR)/descriptions/$(s).yaml)
 ifeq ($(filter quick full,$(VARIANT)),)
 $(error VARIANT must be quick or full, not '$(VARIANT)')
 endif
+ifeq ($(filter default paper,$(SETTINGS)),)
+$(error SETTINGS must be default or paper, not '$(SETTINGS)')
+endif
 
 # Generate the configs and the rules now, before make reads the rules: gen.py
 # rewrites a file only when its content changes, so the timestamps that make
 # compares move only when a step's inputs really changed.
-GEN_STATUS := $(shell $(PYTHON) $(SCRIPTS)/gen.py --root $(ROOT) --out $(OUT) --variant $(VARIANT) $(DESCRIPTIONS) >&2; echo $$?)
+GEN_STATUS := $(shell $(PYTHON) $(SCRIPTS)/gen.py --root $(ROOT) --out $(OUT) --variant $(VARIANT) --settings $(SETTINGS) $(DESCRIPTIONS) >&2; echo $$?)
 ifneq ($(GEN_STATUS),0)
 $(error gen.py failed on the study descriptions (see the message above))
 endif
@@ -50,7 +58,7 @@ $(OUT)/REPORT.md: $(STUDY_REPORTS) $(SCRIPTS)/report.py
 # The committed report: generated from the runs of VARIANT, figures copied
 # into studies/figures/<VARIANT>/.
 report: $(STUDY_REPORTS)
-	$(PYTHON) $(SCRIPTS)/report.py assemble $(OUT) $(STUDIES_DIR)/REPORT.md $(STUDY_REPORTS) --figures $(STUDIES_DIR)/figures/$(VARIANT)
+	$(PYTHON) $(SCRIPTS)/report.py assemble $(OUT) $(STUDIES_DIR)/REPORT$(SUFFIX).md $(STUDY_REPORTS) --figures $(STUDIES_DIR)/figures/$(VARIANT)$(SUFFIX)
 
 clean:
 	rm -rf $(OUT)

@@ -4,6 +4,10 @@
 # are calibrated against its §4 interface set so that the two bond models can be
 # compared on the same specimen (same elastic axial stiffness, same tensile
 # strain at first failure).
+# Time step: the critical-step estimate is not conservative for beams (their bending couples
+# rotation and translation): velocity Verlet at the default 1.4 × the estimate blows up on the
+# 20 × 20 cm plate at step 36, 1.0 runs there and on the 40 × 40 plate; use time.dt_fraction ≤ 1.0, or the paper's Gear 6 at 5e-7 s as the
+# beams-vs-interfaces study does (docs/time-to-solution.md).
 bonds:
   model: beam
   beam:

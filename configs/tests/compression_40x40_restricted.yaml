@@ -14,10 +14,9 @@ contact:
   friction: 0.0          # μ = 0: §4.4.1 sets damping and friction to zero, §4.4.2 uses "the same
                          # parameter set" (and §5.2.1 again μ = 0); one rule for tests and studies
 gravity: [0.0, 0.0]
-integrator:
-  scheme: gear6
+# Integrator: the default velocity Verlet at 1.4 × its estimated Δt_crit (docs/time-to-solution.md);
+# the paper's Gear 6 at 5e-7 s: configs/tests/paper/.
 time:
-  dt: 5.0e-7             # s
   end: 0.12              # s
 uniaxial:
   enabled: true
@@ -29,6 +28,10 @@ uniaxial:
   stop_strain: -5.0e-3   # well past the peak
   stop_stress_fraction: 0.3    # the sudden breakdown after the peak
   gauge_length: 0.05
+loading:                 # adaptive loading rate (docs/time-to-solution.md): up to 10 × the written
+  rate_control: kinetic_share   # rate while the fluctuating kinetic energy stays below 1e-4 of the
+  kinetic_target: 1.0e-4   # stored elastic energy and no bond detaches; the written rate otherwise
+  max_factor: 10.0
 output:
   run_dir: ../../out/uniaxial/compression_40x40_restricted
   history_every: 100

@@ -10,12 +10,10 @@ material:
 contact:
   stiffness: 1.0e9       # Pa (paper: E_p = 100 kN/cm²); no contact damping given in §4
 gravity: [0.0, 0.0]      # off for the plate tests
-integrator:
-  scheme: gear6          # as in the paper
+# Integrator: the default velocity Verlet at 1.4 × its estimated Δt_crit (3.2 × fewer steps than
+# the paper's Gear 6 at 5e-7 s; plate ④: peak within 1.2e-4, σ–Δw within 1e-3 σ_peak,
+# docs/time-to-solution.md). The paper's settings: configs/tests/paper/ (docs/time-to-solution.md).
 time:
-  dt: 5.0e-7             # s, the paper's time step (Gear 6 at ≈ 3 × its estimated Δt_crit: in long
-                         # softened tails 2 of 120 ensemble specimens drifted past 1 % of the
-                         # work; halve it for seed ensembles, docs/uniaxial.md)
   end: 0.15              # s; a stop condition normally ends the run first
 uniaxial:
   enabled: true

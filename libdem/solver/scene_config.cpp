@@ -79,6 +79,42 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
          "stop the run there as unstable (exit 6, status.txt, snapshot_last_good.dsnap: for ensembles and "
          "Makefile-driven studies)",
          {"warn", "stop"});
+  s.text("run.regime", &c.regime, "auto",
+         "quasi_static: the answer sought is the equilibrium path (particle damping allowed, the quasi-static check "
+         "runs); dynamic: inertia is part of the answer (no damping); auto: quasi_static for the uniaxial test, else "
+         "dynamic",
+         {"auto", "quasi_static", "dynamic"});
+  s.real("damping.local", &c.damping_local, 0.0, "1",
+         "alpha of Cundall's local non-viscous damping, F = -alpha |F_unbalanced| sign(v) on every free dof "
+         "(0: off; quasi-static regime only; docs/time-to-solution.md)",
+         Range{0.0, 1.0, false, true});
+  s.real("damping.viscous", &c.damping_viscous, 0.0, "1/s",
+         "c of mass-proportional viscous damping, F = -c m v on every free dof (0: off; quasi-static regime only; "
+         "c dt < 1)",
+         Range::at_least(0));
+  s.real("quasi_static.kinetic_limit", &c.quasi_static_kinetic_limit, 0.0, "1",
+         "kinetic energy over the stored elastic energy (bonds and contacts) above which a quasi-static run has left "
+         "its regime, checked at every history row once past the loading ramp (0: off; docs/time-to-solution.md)",
+         Range::at_least(0));
+  s.text("quasi_static.action", &c.quasi_static_action, "warn",
+         "past quasi_static.kinetic_limit: warn (stderr at the first such row, status.txt at the end) or stop the "
+         "run there as unstable (exit 6)",
+         {"warn", "stop"});
+  s.text("loading.rate_control", &c.rate_control, "off",
+         "adaptive loading rate: off (the velocity histories as written), or kinetic_share: every prescribed history "
+         "runs up to loading.max_factor times faster while the kinetic share stays near loading.kinetic_target "
+         "(quasi-static regime only; docs/time-to-solution.md)",
+         {"off", "kinetic_share"});
+  s.real("loading.max_factor", &c.load_rate.max_factor, 10.0, "1",
+         "largest rate factor r of the controller (r = 1: the written history)", Range::between(1, 1000));
+  s.real("loading.kinetic_target", &c.load_rate.kinetic_target, 1.0e-3, "1",
+         "kinetic energy over stored elastic energy that the controller aims at", Range::open(0, 1));
+  s.integer("loading.control_interval", &c.load_rate.interval, 100, "steps between control points",
+            Range::between(1, 1000000));
+  s.real("loading.max_change", &c.load_rate.max_change, 1.2, "1",
+         "largest factor by which r grows per control interval (it may fall by its square)", Range{1.0, 4.0, true, false});
+  s.boolean("loading.slow_on_breakage", &c.load_rate.slow_on_breakage, true,
+            "a control interval in which a bond detached slows the loading down like a kinetic share far above target");
   s.real("stop.kinetic_energy_below", &c.stop_kinetic_energy, 0.0, "J/m",
          "stop early once the kinetic energy falls below this (0: off)", Range::at_least(0));
   s.real("stop.min_time", &c.stop_min_time, 0.0, "s", "earliest time for the kinetic-energy stop", Range::at_least(0));
@@ -90,6 +126,9 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
             "steps between checkpoints for --restart (0: off; SIGINT/SIGTERM always write one)", Range::at_least(0));
   s.real("output.checkpoint_interval", &c.checkpoint_interval, 600.0, "s",
          "wall time between checkpoints (0: off); a finished run removes its checkpoint", Range::at_least(0));
+  s.boolean("output.profile", &c.profile, false,
+            "write profile.csv: the cumulative seconds of each step stage at every history row (a wall-clock "
+            "diagnostic for the per-phase cost, docs/time-to-solution.md; not reproducible, restarts empty)");
   s.boolean("output.progress", &c.progress, true, "progress line with ETA on stderr (only if it is a terminal)");
   // One thread by default: studies run many scenes side by side (make -j N),
   // and on a machine shared with other jobs OpenMP's busy waiting made two
@@ -104,7 +143,26 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
   declare_uniaxial_config(s, c.uniaxial);
 }
 
+bool scene_is_quasi_static(const SceneConfig& c) {
+  return c.regime == "quasi_static" || (c.regime == "auto" && c.uniaxial.enabled);
+}
+
 void validate_scene_config(const config::Schema& s, const SceneConfig& c, bool resolved) {
+  if (!scene_is_quasi_static(c)) {
+    const char* why = c.regime == "dynamic" ? "the scene is declared dynamic (run.regime: dynamic)"
+                                            : "the scene is dynamic (run.regime: auto without the uniaxial test)";
+    if (c.damping_local > 0.0)
+      s.fail("damping.local", std::string("particle damping changes a dynamic answer, and ") + why +
+                                  "; set run.regime: quasi_static if the equilibrium path is what is sought");
+    if (c.damping_viscous > 0.0)
+      s.fail("damping.viscous", std::string("particle damping changes a dynamic answer, and ") + why +
+                                    "; set run.regime: quasi_static if the equilibrium path is what is sought");
+    if (c.rate_control != "off")
+      s.fail("loading.rate_control", std::string("an adaptive loading rate changes a dynamic answer, and ") + why +
+                                         "; set run.regime: quasi_static if the equilibrium path is what is sought");
+    if (c.quasi_static_kinetic_limit > 0.0 && c.regime == "dynamic")
+      s.fail("quasi_static.kinetic_limit", std::string("a quasi-static check in a scene declared dynamic"));
+  }
   // A resolved config (a run directory's config.yaml, --restart) lists every
   // key with its value, so both are "set" there.
   if (!resolved && s.was_set("time.dt") && s.was_set("time.dt_fraction") && c.dt > 0.0)
@@ -134,6 +192,12 @@ void validate_scene_config(const config::Schema& s, const SceneConfig& c, bool r
       for (std::size_t q = 2; q < r.history.size(); q += 2)
         if (!(r.history[q] > r.history[q - 2])) s.fail("groups", dk + ".history: times must increase");
     }
+  }
+  if (c.rate_control != "off") {
+    bool driven = c.uniaxial.enabled;
+    for (const GroupConfig& g : c.groups)
+      for (const DofRule* r : {&g.x, &g.y, &g.rotation}) driven = driven || r->mode == "velocity";
+    if (!driven) s.fail("loading.rate_control", "no velocity-driven group or uniaxial test: nothing to run faster");
   }
   validate_bond_config(s, c.bonds);
   validate_uniaxial_config(s, c.uniaxial, c.end_time, c.groups);

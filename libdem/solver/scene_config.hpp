@@ -4,6 +4,7 @@
 #include "libdem/bonds/bond_config.hpp"
 #include "libdem/core/config.hpp"
 #include "libdem/solver/kinematics.hpp"
+#include "libdem/solver/load_rate_controller.hpp"
 #include "libdem/solver/uniaxial_test.hpp"
 
 #include <string>
@@ -42,6 +43,17 @@ struct SceneConfig {
   double end_time = 0.0;           // s
   double assumed_contacts = 4.0;
   double energy_factor = 10.0;
+  // Particle damping (damping.hpp) and the regime it is allowed in.
+  double damping_local = 0.0;      // α of Cundall's local damping, [0, 1)
+  double damping_viscous = 0.0;    // c of mass-proportional damping, 1/s
+  std::string regime = "auto";     // auto | quasi_static | dynamic (auto: quasi_static for the uniaxial test)
+  // Quasi-static check (docs/time-to-solution.md): kinetic energy over the
+  // stored elastic energy above this (at a history row, once past the
+  // loading ramp) leaves the quasi-static regime; 0: off.
+  double quasi_static_kinetic_limit = 0.0;
+  std::string quasi_static_action = "warn"; // warn | stop
+  std::string rate_control = "off";         // off | kinetic_share (load_rate_controller.hpp)
+  LoadRateSettings load_rate;
   double energy_tolerance = 0.01; // ledger error / energy scale above which a run is flagged
   std::string energy_action = "warn"; // warn | stop (as unstable) once past energy_tolerance
   double stop_kinetic_energy = 0.0; // J/m, 0 = off
@@ -52,6 +64,7 @@ struct SceneConfig {
   long long checkpoint_every = 0;      // steps between checkpoints, 0 = off (docs/robustness.md)
   double checkpoint_interval = 600.0;  // s of wall time between checkpoints, 0 = off
   bool progress = true;
+  bool profile = false;                // profile.csv: the stage timings at every history row (wall clock)
   long long threads = 0;
   long long seed = 1;
   std::vector<GroupConfig> groups;
@@ -63,6 +76,9 @@ void declare_scene_config(config::Schema& schema, SceneConfig& cfg);
 // Cross-field checks after loading; throws ConfigError located at the key.
 // `resolved`: the config is a run's own resolved config.yaml (--restart),
 // which lists every key, so checks of which keys the user gave are skipped.
+// The regime after resolving `auto`.
+bool scene_is_quasi_static(const SceneConfig& cfg);
+
 void validate_scene_config(const config::Schema& schema, const SceneConfig& cfg, bool resolved = false);
 
 } // namespace dem

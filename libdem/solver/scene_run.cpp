@@ -5,7 +5,9 @@
 #include "libdem/core/error.hpp"
 #include "libdem/core/output.hpp"
 #include "libdem/solver/checkpoint.hpp"
+#include "libdem/solver/load_rate_controller.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <chrono>
 #include <cmath>
@@ -34,6 +36,8 @@ SolverSettings settings_of(const SceneConfig& c) {
   s.skip_intact_bonded = c.skip_intact_bonded;
   s.assumed_contacts = c.assumed_contacts;
   s.energy_factor = c.energy_factor;
+  s.damping.local = c.damping_local;
+  s.damping.viscous = c.damping_viscous;
   return s;
 }
 
@@ -50,15 +54,20 @@ std::string fmt(double v) {
 struct History {
   std::string text;
   UniaxialMonitor* uniaxial = nullptr; // extra columns of the uniaxial test
+  bool rate_control = false;           // columns of the load clock (load_rate_controller.hpp)
   void header(const Solver& s) {
     text = uniaxial ? uniaxial->header_comments() : std::string();
     text += "step [1],time [s],kinetic [J/m],contact_elastic [J/m],contact_dissipated [J/m],bond_elastic [J/m],"
-           "bond_dissipated [J/m],gravity_work [J/m],prescribed_work [J/m],external_work [J/m],energy_error [J/m],"
-           "contacts [1],bonds_intact [1],bonds_yielding [1],bonds_broken [1]";
+           "bond_dissipated [J/m],gravity_work [J/m],prescribed_work [J/m],external_work [J/m],";
+    // The particle damping's work only in scenes that have it (the other
+    // scenes' files keep their bytes).
+    if (s.settings().damping.enabled()) text += "damping_dissipated [J/m],";
+    text += "energy_error [J/m],contacts [1],bonds_intact [1],bonds_yielding [1],bonds_broken [1]";
     for (const Group& g : s.groups())
       for (const char* col : {"_reaction_x [N/m]", "_reaction_y [N/m]", "_moment [N]", "_displacement_x [m]",
                               "_displacement_y [m]", "_rotation [rad]"})
         text.append(",").append(g.name).append(col);
+    if (rate_control) text += ",load_rate_factor [1],load_time [s],kinetic_share [1]";
     if (uniaxial) text += uniaxial->columns();
     text += "\n";
   }
@@ -69,6 +78,7 @@ struct History {
     text += std::to_string(s.step_count()) + "," + fmt(s.time()) + "," + fmt(e.kinetic) + "," + fmt(e.contact_elastic) +
             "," + fmt(e.contact_dissipated) + "," + fmt(e.bond_elastic) + "," + fmt(e.bond_dissipated) + "," +
             fmt(e.gravity_work) + "," + fmt(e.prescribed_work) + "," + fmt(e.external_work) + "," +
+            (s.settings().damping.enabled() ? fmt(e.damping_dissipated) + "," : std::string()) +
             fmt(e.balance_error()) + "," + std::to_string(s.contact_count()) + "," +
             std::to_string(census.intact_elastic) + "," + std::to_string(census.yielding) + "," +
             std::to_string(census.broken);
@@ -76,6 +86,11 @@ struct History {
       const auto r = s.reaction(g);
       const auto d = s.mean_displacement(g);
       for (double v : {r[0], r[1], r[2], d[0], d[1], d[2]}) text.append(",").append(fmt(v));
+    }
+    if (rate_control) {
+      const LoadClock& c = s.load_clock();
+      text.append(",").append(fmt(c.rate_at(s.time()))).append(",").append(fmt(c.load_time(s.time())));
+      text.append(",").append(fmt(kinetic_share(s)));
     }
     if (uniaxial) text += uniaxial->row(s);
     text += "\n";
@@ -163,6 +178,12 @@ std::unique_ptr<Solver> make_scene_solver(const SceneConfig& cfg, const config::
       schema.fail("time.dt_fraction", "no stiffness in the scene to estimate a critical time step from; give time.dt");
     dt = cfg.dt_fraction * dt_crit;
   }
+  if (cfg.damping_viscous * dt >= 1.0) {
+    char b[200];
+    std::snprintf(b, sizeof b, "c dt = %.3g with dt = %.4g s: the explicit velocity update is stable only for c dt < 1",
+                  cfg.damping_viscous * dt, dt);
+    schema.fail("damping.viscous", b);
+  }
   solver->set_time_step(dt);
   if (mesh_out) *mesh_out = std::move(mesh);
   return solver;
@@ -217,7 +238,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
     // With --force over an earlier run: remove what dem-solve writes there
     // (and only that), so no stale snapshot of the old run mixes with the new.
     for (const char* f : {"history.csv", "status.txt", "config.yaml", "provenance.yaml", "final.dsnap",
-                          "snapshot_last_good.dsnap", kCheckpointFile})
+                          "snapshot_last_good.dsnap", "profile.csv", kCheckpointFile})
       fs::remove(fs::path(cfg.run_dir) / f, ec);
     remove_stale_temporaries(cfg.run_dir);
     if (fs::is_directory(fs::path(cfg.run_dir) / "snapshots", ec))
@@ -268,10 +289,44 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   std::printf("%s: estimated critical time step of %s %.4g s (2/omega_max = %.4g s); dt = %.4g s; dt/dt_crit = %.4g\n",
               tool_name.c_str(), cfg.integrator.c_str(), dt_crit, s.oscillator_time_step(), s.time_step(),
               s.time_step() / dt_crit);
+  {
+    // What limits Δt (docs/time-to-solution.md): the particles whose ω_i is
+    // within 10 % of ω_max, by phase.
+    const std::vector<double> w2 = s.oscillator_frequencies_squared();
+    const double top = w2.empty() ? 0.0 : *std::max_element(w2.begin(), w2.end());
+    std::size_t near[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < w2.size(); ++i)
+      if (top > 0.0 && w2[i] >= 0.81 * top) ++near[std::clamp(s.particles().phase[i], 0, 2)];
+    std::printf("%s: omega_max set by %zu particles within 10 %% of it (matrix %zu, aggregate %zu, other %zu)\n",
+                tool_name.c_str(), near[0] + near[1] + near[2], near[0], near[1], near[2]);
+  }
   std::fflush(stdout);
 
+  LoadRateSettings rate_control = cfg.load_rate;
+  rate_control.enabled = cfg.rate_control != "off";
+  if (rate_control.enabled) s.activate_load_clock();
+  const bool quasi_static = scene_is_quasi_static(cfg);
+  // The quasi-static check starts after the loading ramp (while the boundary
+  // accelerates, the kinetic share of the first rows is large by design).
+  const double check_from = cfg.uniaxial.enabled ? cfg.uniaxial.ramp_time : 0.0;
+  std::string regime_warning; // status.txt's line once the check has spoken
+  // profile.csv (output.profile): cumulative stage seconds per history row.
+  std::string profile_text;
+  auto profile_row = [&]() {
+    if (!cfg.profile) return;
+    if (profile_text.empty())
+      profile_text = "# dem2d-profile 1: cumulative wall seconds per step stage (Solver::StageProfile); not reproducible\n"
+                     "step [1],predict [s],broad [s],narrow [s],bonds [s],boundary [s],correct [s],energy [s],"
+                     "rebuilds [1],contact_evaluations [1]\n";
+    const StageProfile& p = s.profile();
+    char b[320];
+    std::snprintf(b, sizeof b, "%zu,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%zu,%zu\n", s.step_count(), p.predict, p.broad,
+                  p.narrow, p.bonds, p.boundary, p.correct, p.energy, p.rebuilds, p.contact_evaluations);
+    profile_text += b;
+  };
   History history;
   history.uniaxial = uniaxial.get();
+  history.rate_control = rate_control.enabled;
   history.header(s);
   history.row(s);
   // The last good state is taken at every history row, but encoded (a copy
@@ -341,6 +396,8 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
     if (!r.ok) stop_unstable(r.message);
     const std::size_t step = s.step_count();
     const bool last = step == total_steps;
+    if (rate_control.enabled && step % static_cast<std::size_t>(rate_control.interval) == 0)
+      control_load_rate(rate_control, s);
     bool stop = false;
     if (cfg.stop_kinetic_energy > 0.0 && s.time() >= cfg.stop_min_time && s.energy().kinetic < cfg.stop_kinetic_energy) {
       stop = true;
@@ -348,6 +405,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
     }
     if (step % static_cast<std::size_t>(cfg.history_every) == 0 || last || stop) {
       history.row(s);
+      profile_row();
       // The ledger check of the end (below) at every row as well: a slow
       // growth (Gear 6 beyond its limit) shows long before the run ends.
       // Reported once on stderr, or the run stops here (energy_action =
@@ -367,6 +425,24 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
           ledger_warned = true;
           if (progress) std::fprintf(stderr, "\n");
           std::fprintf(stderr, "%s: step %zu: %s", tool_name.c_str(), step, w.c_str());
+        }
+      }
+      // The quasi-static check (docs/time-to-solution.md): once past the ramp,
+      // a kinetic share above quasi_static.kinetic_limit means the run has
+      // left its regime: said once on stderr and in status.txt, or the run
+      // stops there as unstable (quasi_static.action = stop).
+      if (quasi_static && cfg.quasi_static_kinetic_limit > 0.0 && regime_warning.empty() && s.time() > check_from) {
+        const double share = kinetic_share(s);
+        if (share > cfg.quasi_static_kinetic_limit) {
+          char why[320];
+          std::snprintf(why, sizeof why,
+                        "step %zu (t = %.6g s): left the quasi-static regime: fluctuating kinetic energy %.3g of the "
+                        "stored elastic energy (quasi_static.kinetic_limit = %.3g); load more slowly or damp more",
+                        step, s.time(), share, cfg.quasi_static_kinetic_limit);
+          if (cfg.quasi_static_action == "stop") stop_unstable(why);
+          regime_warning = std::string("warning: ") + why + "\n";
+          if (progress) std::fprintf(stderr, "\n");
+          std::fprintf(stderr, "%s: %s", tool_name.c_str(), regime_warning.c_str());
         }
       }
       take_last_good();
@@ -415,11 +491,12 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   if (progress) std::fprintf(stderr, "\n");
   write_file_atomically(dir + "final.dsnap", snapshot_bytes());
   write_file_atomically(dir + "history.csv", history.text);
+  if (cfg.profile) write_file_atomically(dir + "profile.csv", profile_text);
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s at step %zu, t = %.6g s; energy balance error %.3e J/m\n", status.c_str(),
                 s.step_count(), s.time(), s.energy().balance_error());
   const std::string warning = energy_balance_warning(s.energy().balance_error(), s.energy_scale(), cfg.energy_tolerance);
-  write_file_atomically(dir + "status.txt", buf + warning);
+  write_file_atomically(dir + "status.txt", buf + warning + regime_warning);
   if (!warning.empty()) std::fprintf(stderr, "%s: %s", tool_name.c_str(), warning.c_str());
   // The checkpoint's step depends on wall time: a finished run must not keep it.
   std::error_code removed;

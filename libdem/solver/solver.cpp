@@ -78,6 +78,12 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
   f_int_.assign(3 * n_, 0.0);
   f_ext_.assign(3 * n_, 0.0);
   accel_.assign(3 * n_, 0.0);
+  if (settings_.damping.enabled()) {
+    const DampingSettings& d = settings_.damping;
+    if (!(d.local >= 0.0 && d.local < 1.0) || !(d.viscous >= 0.0) || !std::isfinite(d.viscous))
+      throw Error(ExitCode::bad_config, "damping: local must lie in [0, 1) and viscous be non-negative");
+    f_damp_.assign(3 * n_, 0.0);
+  }
   prescribed_by_.assign(3 * n_, 0);
   reactions_.assign(groups_.size(), {0.0, 0.0, 0.0});
   for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -199,6 +205,9 @@ StepResult Solver::step() {
   bond_forces();
   lap(cpu, t0, profile_.bonds);
   gather_forces(t_new);
+  if (settings_.damping.enabled())
+    apply_damping(settings_.damping, 3 * n_, prescribed_by_.data(), d_[1].data(), p_.inv_mass.data(), accel_.data(),
+                  f_damp_.data());
   lap(cpu, t0, profile_.boundary);
   correct();
   impose_kinematics(t_new);
@@ -253,10 +262,8 @@ void Solver::impose_kinematics(double t) {
     const Group& grp = groups_[g];
     for (int c = 0; c < 3; ++c) {
       if (grp.mode[c] == DofMode::free) continue;
-      const bool moving = grp.mode[c] == DofMode::velocity;
-      const double s = moving ? grp.profile[c].displacement(t) : 0.0;
-      const double v = moving ? grp.profile[c].velocity(t) : 0.0;
-      const double a = moving ? grp.profile[c].acceleration(t) : 0.0;
+      const Drive drive = grp.mode[c] == DofMode::velocity ? drive_at(grp.profile[c], clock_, t) : Drive{};
+      const double s = drive.s, v = drive.v, a = drive.a;
       // + the hinged platen's rotation (kinematics.hpp): y by φ·a_m, θ by φ.
       const bool hinged_y = c == 1 && grp.hinge, hinged_theta = c == 2 && grp.hinge;
       for (std::size_t m = 0; m < grp.members.size(); ++m) {
@@ -561,7 +568,7 @@ void Solver::gather_forces(double t, bool within_step) {
     const Group& grp = groups_[g];
     std::array<double, 3> r{0.0, 0.0, 0.0};
     for (int c = 0; c < 3; ++c) {
-      const double a = grp.mode[c] == DofMode::velocity ? grp.profile[c].acceleration(t) : 0.0;
+      const double a = grp.mode[c] == DofMode::velocity ? drive_at(grp.profile[c], clock_, t).a : 0.0;
       for (std::uint32_t i : grp.members) {
         const std::size_t dof = static_cast<std::size_t>(c) * n_ + i;
         r[static_cast<std::size_t>(c)] += f_int_[dof];
@@ -574,14 +581,15 @@ void Solver::gather_forces(double t, bool within_step) {
   // platen, kinematics.cpp).
   for (Group& grp : groups_)
     if (grp.hinge)
-      advance_hinges(grp.mode[1] == DofMode::velocity ? grp.profile[1].acceleration(t) : 0.0, grp, within_step);
+      advance_hinges(grp.mode[1] == DofMode::velocity ? drive_at(grp.profile[1], clock_, t).a : 0.0, grp, within_step);
   // Platen friction (uniaxial test), from the support forces just gathered;
   // it corrects the accelerations of its particles' free x and θ dofs
   // (kinematics.hpp), which the reactions above do not read.
   for (Group& grp : groups_)
     if (grp.friction > 0.0)
       apply_platen_friction(grp, n_, x, f_int_.data(), p_.mass.data(), im,
-                            grp.mode[1] == DofMode::velocity ? grp.profile[1].acceleration(t) : 0.0, f_ext_.data(), acc);
+                            grp.mode[1] == DofMode::velocity ? drive_at(grp.profile[1], clock_, t).a : 0.0,
+                            f_ext_.data(), acc);
 }
 
 double Solver::kinetic_energy() const {
@@ -624,14 +632,18 @@ StepResult Solver::account_energy() {
     const double m = 1.0 / p_.inv_mass[k];
     p_sup += (m * accel_[k] - f_int_[k] - f_ext_[k] - m * g[k / n_]) * v[k];
   }
+  // Particle damping: its forces of this step at the new velocities.
+  const double p_damp = f_damp_.empty() ? 0.0 : damping_power(3 * n_, f_damp_.data(), v);
   if (step_ > 0) { // trapezoid rule over the step just taken
     const double h = 0.5 * dt_;
+    if (!f_damp_.empty()) energy_.damping_dissipated += h * (power_damping_ + p_damp);
     energy_.contact_elastic += h * (power_elastic_ + p_el);
     energy_.contact_dissipated += h * (power_dissipated_ + p_diss);
     energy_.external_work += h * (power_external_ + p_ext);
     energy_.prescribed_work += h * (power_prescribed_ + p_sup);
   }
   power_elastic_ = p_el, power_dissipated_ = p_diss, power_external_ = p_ext, power_prescribed_ = p_sup;
+  power_damping_ = p_damp;
   double wg = 0.0; // closed form; no loop when there is no gravity
   if (g[0] != 0.0 || g[1] != 0.0)
     for (std::size_t i = 0; i < n_; ++i)
@@ -688,6 +700,14 @@ double Solver::energy_scale() const {
 }
 
 void Solver::estimate_critical_time_step() {
+  const std::vector<double> w2 = oscillator_frequencies_squared();
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n_; ++i)
+    if (w2[i] > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2[i]));
+  dt_crit_ = dt;
+}
+
+std::vector<double> Solver::oscillator_frequencies_squared() const {
   std::vector<double> kt(n_, 0.0), kr(n_, 0.0), present(n_, 0.0);
   const double ep = settings_.contact.stiffness;
   const double* x = d_[0].data();
@@ -713,12 +733,9 @@ void Solver::estimate_critical_time_step() {
       kr[i] += extra * 2.0 * ep * 0.25 * p_.diameter[i] * p_.diameter[i];
     }
   if (bonds_) bonds_->add_stiffness(kt, kr);
-  double dt = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n_; ++i) {
-    const double w2 = std::max(2.0 * kt[i] / p_.mass[i], 2.0 * kr[i] / p_.inertia[i]);
-    if (w2 > 0.0) dt = std::min(dt, 2.0 / std::sqrt(w2));
-  }
-  dt_crit_ = dt;
+  std::vector<double> w2(n_);
+  for (std::size_t i = 0; i < n_; ++i) w2[i] = std::max(2.0 * kt[i] / p_.mass[i], 2.0 * kr[i] / p_.inertia[i]);
+  return w2;
 }
 
 std::array<double, 3> Solver::mean_displacement(std::size_t g) const {
@@ -756,6 +773,10 @@ void Solver::save_state(Snapshot& s) const {
                                       energy_.bond_dissipated, energy_.gravity_work, energy_.prescribed_work,
                                       energy_.external_work, power_elastic_, power_dissipated_, power_prescribed_,
                                       power_external_, energy_supplied0_});
+  // Particle damping (only scenes that have it): its work and last power; its
+  // forces are recomputed by every step before they are used.
+  if (!f_damp_.empty()) s.put("damping", std::vector<double>{energy_.damping_dissipated, power_damping_});
+  if (clock_.active) s.put("load_clock", std::vector<double>{clock_.t_c, clock_.tau_c, clock_.rate, clock_.slope, clock_.mark});
   std::string bond_state;
   if (bonds_) bonds_->save_state(bond_state);
   s.put_text("bond_model", bonds_ ? std::string(bonds_->name()) : std::string("none"));
@@ -846,6 +867,15 @@ void Solver::load_state(const Snapshot& s) {
   energy_.gravity_work = e[7], energy_.prescribed_work = e[8], energy_.external_work = e[9];
   power_elastic_ = e[10], power_dissipated_ = e[11], power_prescribed_ = e[12], power_external_ = e[13];
   energy_supplied0_ = e[14];
+  if (!f_damp_.empty()) {
+    const auto& dmp = s.f64("damping", 2);
+    energy_.damping_dissipated = dmp[0], power_damping_ = dmp[1];
+  }
+  if (s.has("load_clock")) { // a run with a rate controller (load_rate_controller.hpp)
+    clock_.active = true;
+    const auto& c = s.f64("load_clock", 5);
+    clock_.t_c = c[0], clock_.tau_c = c[1], clock_.rate = c[2], clock_.slope = c[3], clock_.mark = c[4];
+  }
   initial_energy_stale_ = false;
   // Snapshots written before the output records existed named the model state "bond_state".
   if (bonds_) bonds_->load_state(s.text(s.has("bond_model_state") ? "bond_model_state" : "bond_state"));

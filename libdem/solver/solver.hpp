@@ -22,15 +22,18 @@
 //   4. bonds         BondModel::update, one resultant per bond; exclusions
 //                    refreshed when bonds detach
 //   5. boundary      gather forces (Eq. 4–5), gravity, external group forces,
-//                    prescribed accelerations; group reactions
+//                    prescribed accelerations; group reactions; particle
+//                    damping of the free dofs (damping.hpp), if the scene has it
 //   6. correct       integrator corrector; kinematic groups imposed again
 //   7. energy        kinetic energy, work integrals, stability check
 #include "libdem/solver/bond_model.hpp"
 #include "libdem/solver/broad_phase.hpp"
 #include "libdem/solver/contact_geometry.hpp"
 #include "libdem/solver/contact_law.hpp"
+#include "libdem/solver/damping.hpp"
 #include "libdem/solver/integrator.hpp"
 #include "libdem/solver/kinematics.hpp"
+#include "libdem/solver/load_clock.hpp"
 #include "libdem/solver/particles.hpp"
 #include "libdem/solver/snapshot.hpp"
 
@@ -46,6 +49,7 @@ struct SolverSettings {
   ContactLaw contact;
   Scheme scheme = Scheme::gear6;
   Vec2 gravity;                 // m/s²
+  DampingSettings damping;      // particle damping (damping.hpp), off by default
   double skin = 0.0;            // m; 0: a tenth of the mean equivalent diameter
   bool skip_intact_bonded = true;
   double assumed_contacts = 4.0; // contacts assumed per particle for Δt_crit when it has fewer
@@ -89,9 +93,10 @@ struct EnergyLedger {
   double gravity_work = 0;       // Σ m g·(x − x₀)
   double prescribed_work = 0;    // done by the supports of prescribed dofs
   double external_work = 0;      // done by the groups' external forces
+  double damping_dissipated = 0; // by the particle damping (damping.hpp, ∫ power, ≥ 0)
   double balance_error() const {
     return (kinetic - kinetic0) + contact_elastic + contact_dissipated + (bond_elastic - bond_elastic0) +
-           bond_dissipated - (gravity_work + prescribed_work + external_work);
+           bond_dissipated + damping_dissipated - (gravity_work + prescribed_work + external_work);
   }
 };
 
@@ -118,10 +123,23 @@ public:
   double oscillator_time_step() const { return dt_crit_; }
   // h_s above.
   static double stability_limit(Scheme s);
+  // ω_i² of every particle in the estimate above (what limits Δt, and where).
+  std::vector<double> oscillator_frequencies_squared() const;
   void set_time_step(double dt);
   double time_step() const { return dt_; }
 
   StepResult step();
+
+  // The load clock of the prescribed velocity histories (load_clock.hpp):
+  // activated before the first step by a rate controller; retarget() makes
+  // the rate factor go linearly from its present value to `target` over the
+  // next `span` seconds.
+  void activate_load_clock() { clock_.active = true; }
+  void retarget_load_rate(double target, double span, double mark) {
+    clock_.retarget(time_, target, span);
+    clock_.mark = mark;
+  }
+  const LoadClock& load_clock() const { return clock_; }
 
   // Scene set-up before the first step: the initial velocity of a particle
   // (the energy ledger's initial kinetic energy follows).
@@ -199,11 +217,13 @@ private:
   std::unique_ptr<BondModel> bonds_;
   int values_ = 6;
   double dt_ = 0.0, dt_crit_ = 0.0, time_ = 0.0;
+  LoadClock clock_;
   std::size_t step_ = 0;
 
   std::array<std::vector<double>, 6> d_; // integrator derivatives, 3N each
   std::vector<double> x0_;               // initial poses
   std::vector<double> f_int_, f_ext_, accel_; // 3N
+  std::vector<double> f_damp_;                // 3N damping forces, only with damping
   std::vector<std::uint16_t> prescribed_by_; // 3N: 0 free, else group index + 1
   std::vector<std::uint32_t> prescribed_dofs_; // the dofs with prescribed_by_ != 0, ascending
   bool has_external_forces_ = false;
@@ -245,6 +265,7 @@ private:
   mutable bool initial_energy_stale_ = false;
   mutable EnergyLedger energy_;
   double power_elastic_ = 0, power_dissipated_ = 0, power_prescribed_ = 0, power_external_ = 0;
+  double power_damping_ = 0;
   mutable double energy_supplied0_ = 0;
   StageProfile profile_;
   bool profile_cpu_time_ = false;

@@ -5,10 +5,18 @@ study: beams_vs_interfaces
 title: "Beams vs interfaces on the §4.4 tension and compression samples (issue 11)"
 report: beams_vs_interfaces
 defaults:
+  # Both models with the paper's integrator (Gear 6 at 5e-7 s, the loading as written): the
+  # study compares the models, their cost per step included, not the time to solution; and the
+  # default Verlet at 1.4 of the estimated limit is unstable with the beams (the estimate is not
+  # conservative for their bending coupling: blow-up at step 36 of the quick plate; 1.0 runs).
   solve:
-    set: {contact.friction: 0.0}   # paper §4.4.1
+    set: {contact.friction: 0.0, integrator.scheme: gear6, time.dt: 5.0e-7, loading.rate_control: "off"}   # paper §4.4.1
   quick:
     solve: {uniaxial.gauge_length: 0.025, uniaxial.strain_rate: 0.2, time.end: 0.01}
+settings:
+  # SETTINGS=paper (studies/Makefile): the paper's Gear 6 at 5e-7 s, the loading as written.
+  paper:
+    solve: {integrator.scheme: gear6, time.dt: 5.0e-7, loading.rate_control: "off"}
 post:
   vtk.every: 2
 specimens:

@@ -13,6 +13,10 @@ defaults:
     set: {contact.friction: 0.0}
   quick:
     solve: {uniaxial.gauge_length: 0.025, uniaxial.strain_rate: 0.5, uniaxial.stop_strain: -5.0e-3, time.end: 0.012}
+settings:
+  # SETTINGS=paper (studies/Makefile): the paper's Gear 6 at 5e-7 s, the loading as written.
+  paper:
+    solve: {integrator.scheme: gear6, time.dt: 5.0e-7, loading.rate_control: "off"}
 post:
   vtk.every: 2
 specimens:

@@ -12,41 +12,45 @@ defaults:
   # As micro_compression (the reasons are there).
   solve:
     base: [configs/tests/compression_40x40_unrestricted.yaml, configs/materials/paper-s5-microstructure.yaml]
-    set: {integrator.scheme: verlet, time.dt: 0.0, time.dt_fraction: 0.5, contact.friction: 0.0,
-          uniaxial.stop_strain: -6.0e-3, uniaxial.strain_rate: 0.025, time.end: 0.3}
+    set: {contact.friction: 0.0, uniaxial.stop_strain: -6.0e-3, uniaxial.strain_rate: 0.025, time.end: 0.3}
   quick:
-    solve: {uniaxial.strain_rate: 1.0, uniaxial.ramp_time: 5.0e-4, uniaxial.stop_strain: -6.0e-3, time.end: 0.008}
+    solve: {uniaxial.strain_rate: 0.25, uniaxial.ramp_time: 5.0e-4, uniaxial.stop_strain: -1.0e-2, time.end: 0.05}
+settings:
+  # SETTINGS=paper (studies/Makefile): the settings of this study before issue 20 (the
+  # paper's Gear 6 at 5e-7 s is unstable here): Verlet at 0.5 of its limit, the loading as written.
+  paper:
+    solve: {time.dt_fraction: 0.5, loading.rate_control: "off"}
 post:
   vtk.every: 2
 specimens:
   s8:
     mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 8}}
     micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
-    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+    quick: {mesh: {domain.width: 0.40, domain.height: 0.40, particles.count: 1565}, micro: {overlay.macro_count: 13}}
   s9:
     mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 9}}
     micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
-    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+    quick: {mesh: {domain.width: 0.40, domain.height: 0.40, particles.count: 1565}, micro: {overlay.macro_count: 13}}
   s10:
     mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 10}}
     micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
-    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+    quick: {mesh: {domain.width: 0.40, domain.height: 0.40, particles.count: 1565}, micro: {overlay.macro_count: 13}}
   s11:
     mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 11}}
     micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
-    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+    quick: {mesh: {domain.width: 0.40, domain.height: 0.40, particles.count: 1565}, micro: {overlay.macro_count: 13}}
   s12:
     mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 12}}
     micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
-    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+    quick: {mesh: {domain.width: 0.40, domain.height: 0.40, particles.count: 1565}, micro: {overlay.macro_count: 13}}
   s13:
     mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 13}}
     micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
-    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+    quick: {mesh: {domain.width: 0.40, domain.height: 0.40, particles.count: 1565}, micro: {overlay.macro_count: 13}}
   s14:
     mesh: {base: configs/mesh/plate_75x75.yaml, set: {seeds.random_seed: 14}}
     micro: {base: configs/micro/compression_s1.yaml}   # the common overlay (seed 1); gen.py sets the mesh paths
-    quick: {mesh: {domain.width: 0.20, domain.height: 0.20, particles.count: 400}, micro: {overlay.macro_count: 6}}
+    quick: {mesh: {domain.width: 0.40, domain.height: 0.40, particles.count: 1565}, micro: {overlay.macro_count: 13}}
 runs:
   s8: {specimen: s8, label: "sim*8", solve: {set: {run.seed: 1}}}
   s9: {specimen: s9, label: "sim*9", solve: {set: {run.seed: 1}}}

@@ -8,12 +8,18 @@ report: micro_tension
 defaults:
   # The paper's gear6 with Δt = 5e-7 s blows up with the §5 stiffnesses (aggregate
   # k_n = 2.8 × 2e10 N/m²: dt/dt_crit = 5.6, energy blow-up at step 623 of the quick
-  # sample); velocity Verlet at half its limit 2/ω_max is the stable choice (docs/studies.md).
+  # sample); the scene configs' default velocity Verlet at 1.4 of its estimated limit is
+  # stable (docs/accuracy.md), and their adaptive loading rate applies (docs/time-to-solution.md).
   solve:
     base: [configs/tests/tension_40x40.yaml, configs/materials/paper-s5-microstructure.yaml]
-    set: {integrator.scheme: verlet, time.dt: 0.0, time.dt_fraction: 0.5, time.end: 0.1}
+    set: {time.end: 0.1}
   quick:
     solve: {uniaxial.strain_rate: 0.5, uniaxial.ramp_time: 5.0e-4, time.end: 0.006}
+settings:
+  # SETTINGS=paper (studies/Makefile): the settings of this study before issue 20 (the
+  # paper's Gear 6 at 5e-7 s is unstable here): Verlet at 0.5 of its limit, the loading as written.
+  paper:
+    solve: {time.dt_fraction: 0.5, loading.rate_control: "off"}
 post:
   vtk.every: 2
   curves.crack_width: rows     # Δw from the top and bottom rows (paper §5)

@@ -9,6 +9,10 @@ report: tension_size
 defaults:
   quick:
     solve: {uniaxial.gauge_length: 0.025, uniaxial.strain_rate: 0.2, uniaxial.ramp_time: 1.0e-3, time.end: 0.01}
+settings:
+  # SETTINGS=paper (studies/Makefile): the paper's Gear 6 at 5e-7 s, the loading as written.
+  paper:
+    solve: {integrator.scheme: gear6, time.dt: 5.0e-7, loading.rate_control: "off"}
 post:
   vtk.every: 2
   figures.hordijk: false

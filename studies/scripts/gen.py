@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Generates the tool configs and the make rules of the studies.
 
-    gen.py --root REPO --out OUTDIR --variant quick|full --bin BINDIR DESCRIPTION...
+    gen.py --root REPO --out OUTDIR --variant quick|full [--settings default|paper] DESCRIPTION...
 
 For every study description (studies/descriptions/*.yaml) and the chosen
 variant, this writes
@@ -20,6 +20,13 @@ make reruns a step only when its inputs really changed (the description being
 edited for another run, or an unrelated file being touched, leaves it alone).
 The make rules list the base configs as prerequisites too, so touching a base
 config reruns exactly the steps that include it.
+
+Settings: `default` runs the scene configs' integrator and loading as they are
+(docs/time-to-solution.md); `paper` applies a description's
+`settings: {paper: {solve: {...}}}` keys last, to every run of the study: the
+integrator and loading of the paper (Gear 6 at 5e-7 s, no damping, no rate
+control), or for the §5 studies, where that step is unstable, the settings the
+studies ran with before issue 20, so that their numbers stay reproducible.
 """
 import argparse
 import json
@@ -114,7 +121,8 @@ def generate_study(args, desc_path, rules, study_targets, all_targets):
     name = need(d, "study", desc_path)
     where = os.path.relpath(desc_path, args.root)
     sdir = os.path.join(args.out, name)
-    header = "# Generated from %s (variant %s) by studies/scripts/gen.py.\n" % (where, args.variant)
+    header = "# Generated from %s (variant %s, settings %s) by studies/scripts/gen.py.\n" % (
+        where, args.variant, args.settings)
     desc_rel = os.path.abspath(desc_path)
     specimens = {}
     # 1. Specimens: dem-mesh, then dem-microstructure if the specimen has one.
@@ -153,6 +161,9 @@ def generate_study(args, desc_path, rules, study_targets, all_targets):
     # 2. Runs: dem-solve on a specimen, then dem-post of the run.
     defaults = d.get("defaults") or {}
     dv = defaults.get(args.variant) or {}
+    settings = ((d.get("settings") or {}).get(args.settings) or {}) if args.settings != "default" else {}
+    if args.settings != "default" and not settings:
+        raise DescriptionError("no settings '%s' in the description" % args.settings)
     runs_meta, run_targets = [], []
     for rname, r in need(d, "runs", where).items():
         v = r.get(args.variant) or {}
@@ -163,7 +174,7 @@ def generate_study(args, desc_path, rules, study_targets, all_targets):
         solve = need(r, "solve", "%s: runs.%s" % (where, rname))
         bases = as_list((defaults.get("solve") or {}).get("base")) + as_list(solve.get("base"))
         keys = merged((defaults.get("solve") or {}).get("set"), dv.get("solve"), solve.get("set"),
-                      v.get("solve"),
+                      v.get("solve"), settings.get("solve"),
                       {"mesh.file": os.path.relpath(specimens[spec], folder), "output.run_dir": "run",
                        "output.progress": False})
         solve_cfg = os.path.join(folder, "solve.yaml")
@@ -196,7 +207,7 @@ def generate_study(args, desc_path, rules, study_targets, all_targets):
                           "group": r.get("group", ""), "params": r.get("params", {})})
     # 3. The study's figures and report section.
     meta = {"study": name, "title": d.get("title", name), "report": d.get("report", name),
-            "variant": args.variant, "statements": d.get("statements", []), "runs": runs_meta}
+            "variant": args.variant, "settings": args.settings, "statements": d.get("statements", []), "runs": runs_meta}
     meta_path = os.path.join(sdir, "study.json")
     write_if_changed(meta_path, json.dumps(meta, indent=1, ensure_ascii=False) + "\n")
     report = os.path.join(sdir, "report.md")
@@ -214,6 +225,8 @@ def main():
     p.add_argument("--root", required=True)
     p.add_argument("--out", required=True)
     p.add_argument("--variant", required=True, choices=["quick", "full"])
+    p.add_argument("--settings", default="default", choices=["default", "paper"],
+                   help="integrator and loading: the scene configs' (default) or the paper's")
     p.add_argument("descriptions", nargs="+")
     args = p.parse_args()
     args.root = os.path.abspath(args.root)

@@ -165,6 +165,25 @@ TEST_CASE("dem-solve rejects bad input with a clear error and writes nothing", "
                                       "velocity: -0.1, ramp_time: 1.0}\n"), "", 3, "longer than the run");
   expect("both_dt", scene(mesh), "--set time.dt=1e-7 --set time.dt_fraction=0.1", 3, "either");
   expect("missing_mesh", scene(kTmp + "/nope.vtp"), "", 4, "nope.vtp");
+  // Particle damping and the adaptive loading rate (docs/time-to-solution.md):
+  // only in a quasi-static scene, inside their documented ranges.
+  expect("damping_dynamic", scene(mesh), "--set damping.local=0.2", 3, "damping.local: particle damping changes a dynamic");
+  expect("damping_declared_dynamic", scene(mesh), "--set run.regime=dynamic --set damping.viscous=10", 3,
+         "damping.viscous: particle damping changes a dynamic answer, and the scene is declared dynamic");
+  expect("damping_alpha_1", scene(mesh), "--set run.regime=quasi_static --set damping.local=1", 3, "damping.local");
+  expect("damping_negative", scene(mesh), "--set run.regime=quasi_static --set damping.viscous=-1", 3, "damping.viscous");
+  expect("damping_c_dt", scene(mesh), "--set run.regime=quasi_static --set damping.viscous=1e12", 3,
+         "damping.viscous: c dt = ");
+  expect("rate_dynamic", scene(mesh), "--set loading.rate_control=kinetic_share", 3, "loading.rate_control");
+  expect("rate_nothing_driven", scene(mesh), "--set run.regime=quasi_static --set loading.rate_control=kinetic_share",
+         3, "nothing to run faster");
+  expect("rate_unknown", scene(mesh), "--set loading.rate_control=fast", 3, "loading.rate_control");
+  expect("rate_factor", scene(mesh), "--set loading.max_factor=0.5", 3, "loading.max_factor");
+  expect("rate_change", scene(mesh), "--set loading.max_change=1", 3, "loading.max_change");
+  expect("rate_target", scene(mesh), "--set loading.kinetic_target=0", 3, "loading.kinetic_target");
+  expect("regime_unknown", scene(mesh), "--set run.regime=static", 3, "run.regime");
+  expect("check_dynamic", scene(mesh), "--set run.regime=dynamic --set quasi_static.kinetic_limit=0.1", 3,
+         "quasi_static.kinetic_limit");
 
   // A mesh file of another format version.
   vtk::PolyData pd = vtk::read_polydata(read_file(mesh), mesh);

@@ -191,9 +191,12 @@ TEST_CASE("a uniaxial run restarted from a checkpoint equals the uninterrupted r
   // initial-slope moduli (E_measured, the inelastic gauge columns) all depend
   // on the monitor's state from the first row on. Also with hinged platens,
   // whose angle, rate and acceleration are state.
+  // And with particle damping and the adaptive loading rate, whose powers
+  // and load clock are state (docs/time-to-solution.md).
   const std::string mesh = grid_mesh(4, 6);
-  const std::string platens = GENERATE(std::string(""), std::string("  platen: restricted\n  platen_rotation: free\n"));
-  INFO("platens: " << (platens.empty() ? "unrestricted" : "restricted, hinged"));
+  const std::string variant = GENERATE(std::string("unrestricted"), std::string("hinged"), std::string("damped"));
+  const std::string platens = variant == "hinged" ? "  platen: restricted\n  platen_rotation: free\n" : "";
+  INFO("variant: " << variant);
   const std::string cfg = write_scene(
       "restart", scene(mesh, "  strain_rate: 0.05\n  ramp_time: 5.0e-4\n  stop_stress_fraction: 0.05\n" + platens, 0.05));
   const std::string ref = kTmp + "/restart_reference", run = kTmp + "/restart_run";
@@ -201,7 +204,10 @@ TEST_CASE("a uniaxial run restarted from a checkpoint equals the uninterrupted r
   // a finished run removes its checkpoint.
   const std::string args = " --config " + cfg +
                            " --set output.snapshot_every=0 --set output.checkpoint_every=8000 --set run.threads=1 --force" +
-                           (platens.empty() ? "" : " --set bonds.interface.scatter=0.1");
+                           (variant == "hinged" ? " --set bonds.interface.scatter=0.1" : "") +
+                           (variant == "damped" ? " --set damping.local=0.05 --set loading.rate_control=kinetic_share"
+                                                  " --set loading.control_interval=50"
+                                                : "");
   // The same run directory too (it is part of the config): the reference
   // run is moved away once it has finished.
   fs::remove_all(ref);

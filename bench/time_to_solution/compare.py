@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Error of a fast run against a slow reference of the same specimen and seed (issue 20 §3).
+
+    compare.py REFERENCE_RUN RUN [RUN ...] [--csv] [--tension]
+
+For each RUN (a dem-solve run directory) prints, against REFERENCE_RUN:
+  peak_rel_error        (σ_peak − σ_peak,ref) / σ_peak,ref
+  strain_at_peak_rel    (ε_peak − ε_peak,ref) / ε_peak,ref
+  curve_rel_l2          ‖σ − σ_ref‖₂ / ‖σ_ref‖₂ on the reference's strains up to the end of the
+                        shorter run (pre_peak_rel_l2 and post_peak_rel_l2: before / after the
+                        reference's peak)
+  dissipated_rel        bond dissipation at the reference's final strain (or the run's last
+                        row if it stopped earlier), relative
+  broken_a/m/i          eliminated interfaces per class (a/m/i) at the end, run and reference
+  crack_jaccard         |B ∩ B_ref| / |B ∪ B_ref| of the sets of eliminated interfaces (same
+                        specimen: same bond indices); 1 = the same cracks
+  dw_max_diff           (--tension) max |σ/σ_peak,ref − σ_ref/σ_peak,ref| at equal Δw
+                        (dw_rows: top and bottom rows, the paper's §5 definition) after the peak
+Compression is taken positive. Every measure is computed from history.csv and final.dsnap.
+"""
+import argparse
+import math
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "studies", "scripts"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "studies", "uniaxial"))
+from history import interpolate, monotone, read_history  # noqa: E402
+from analyse import snapshot  # noqa: E402
+
+
+def curve(run):
+    h = read_history(os.path.join(run, "history.csv"))
+    sign = -1.0 if min(h["strain"]) < -abs(max(h["strain"])) else 1.0
+    eps = [sign * e for e in h["strain"]]
+    sig = [sign * s for s in h["stress"]]
+    return h, eps, sig
+
+
+def peak_index(sig):
+    return max(range(len(sig)), key=lambda k: sig[k])
+
+
+def rel_l2(xr, yr, x, y, lo, hi):
+    xs, ys = monotone(x, y)
+    q = [(a, b) for a, b in zip(xr, yr) if lo <= a <= hi]
+    if len(q) < 2:
+        return float("nan")
+    yi = interpolate(xs, ys, [a for a, _ in q])
+    pairs = [(b, c) for (_, b), c in zip(q, yi) if not math.isnan(c)]
+    num = sum((c - b) ** 2 for b, c in pairs)
+    den = sum(b * b for b, _ in pairs)
+    return math.sqrt(num / den) if den > 0 else float("nan")
+
+
+def broken(run):
+    s = snapshot(os.path.join(run, "final.dsnap"))
+    states = s["bond_state"]
+    cls = s.get("bond_class", [1] * len(states))
+    ids = {b for b, st in enumerate(states) if st == 2}
+    census = [sum(1 for b in ids if cls[b] == c) for c in (0, 1, 2)]
+    return ids, census
+
+
+def dw_curve(h, sig_peak):
+    i = peak_index(h["stress"])
+    return h["dw_rows"][i:], [s / sig_peak for s in h["stress"][i:]]
+
+
+def compare(ref, run, tension):
+    hr, er, sr = curve(ref)
+    h, e, s = curve(run)
+    ir, i = peak_index(sr), peak_index(s)
+    end = min(er[-1], e[-1])
+    out = {
+        "peak_rel_error": (s[i] - sr[ir]) / sr[ir],
+        "strain_at_peak_rel": (e[i] - er[ir]) / er[ir],
+        "curve_rel_l2": rel_l2(er, sr, e, s, 0.0, end),
+        "pre_peak_rel_l2": rel_l2(er, sr, e, s, 0.0, min(er[ir], end)),
+        "post_peak_rel_l2": rel_l2(er, sr, e, s, er[ir], end),
+    }
+    dr = interpolate(*monotone(er, hr["bond_dissipated"]), [end])[0]
+    d = interpolate(*monotone(e, h["bond_dissipated"]), [end])[0]
+    out["dissipated_rel"] = (d - dr) / dr if dr else float("nan")
+    b, census = broken(run)
+    br, census_r = broken(ref)
+    for name, c, cr in zip("ami", census, census_r):
+        out["broken_" + name] = "%d/%d" % (c, cr)
+    union = len(b | br)
+    out["crack_jaccard"] = len(b & br) / union if union else 1.0
+    if tension and "dw_rows" in h:
+        peak_ref = hr["stress"][peak_index(hr["stress"])]
+        xr, yr = dw_curve(hr, peak_ref)
+        x, y = dw_curve(h, peak_ref)
+        xs, ys = monotone(x, y)
+        hi = min(max(xr), max(x))
+        diffs = [abs(c - b) for a, b, c in zip(xr, yr, interpolate(xs, ys, xr)) if a <= hi and not math.isnan(c)]
+        out["dw_max_diff"] = max(diffs) if diffs else float("nan")
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("reference")
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--tension", action="store_true", help="also the σ–Δw difference after the peak")
+    ap.add_argument("--csv", action="store_true", help="one CSV line per run (name, then the measures)")
+    a = ap.parse_args()
+    for run in a.runs:
+        m = compare(a.reference, run, a.tension)
+        if a.csv:
+            print(",".join([os.path.basename(run.rstrip("/"))] + [str(v) for v in m.values()]))
+        else:
+            print(os.path.basename(run.rstrip("/")) + ": " + "  ".join(
+                "%s %s" % (k, ("%.4g" % v) if isinstance(v, float) else v) for k, v in m.items()))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""results.csv of bench/time_to_solution from its run folders (run.sh calls it).
+
+    table.py RUNS_DIR > results.csv
+
+One row per run listed in ROWS below (skipped if its folder is missing): the
+scene, the settings, the steps and wall time of the run, and its errors
+against the scene's reference (compare.py). Machine and commit in the header.
+"""
+import os
+import platform
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare import compare  # noqa: E402
+
+# (run folder, scene, settings, reference folder, tension)
+ROWS = [
+    ("c_s1_ref", "micro_compression_s1", "reference", "c_s1_ref", False),
+    ("c_s1_ref_half", "micro_compression_s1", "reference_half_rate", "c_s1_ref", False),
+    ("c_r1_a0", "micro_compression_s1", "verlet_1.4", "c_s1_ref", False),
+    ("c_r2_a0", "micro_compression_s1", "verlet_1.4_rate_x2", "c_s1_ref", False),
+    ("c_r4_a0", "micro_compression_s1", "verlet_1.4_rate_x4", "c_s1_ref", False),
+    ("c_r10_a0", "micro_compression_s1", "verlet_1.4_rate_x10", "c_s1_ref", False),
+    ("c_r4_a01", "micro_compression_s1", "verlet_1.4_rate_x4_local_0.1", "c_s1_ref", False),
+    ("c_r10_a03", "micro_compression_s1", "verlet_1.4_rate_x10_local_0.3", "c_s1_ref", False),
+    ("c_ad_q1e4", "micro_compression_s1", "adaptive_kinetic_only", "c_s1_ref", False),
+    ("c_r1_a005", "micro_compression_s1", "verlet_1.4_local_0.05", "c_s1_ref", False),
+    ("c_ad_brk", "micro_compression_s1", "default", "c_s1_ref", False),
+    ("c_ad_skin3", "micro_compression_s1", "default_skin_3mm", "c_s1_ref", False),
+    ("p_unr_ref", "compression_40x40_unrestricted", "reference", "p_unr_ref", False),
+    ("p_unr_half", "compression_40x40_unrestricted", "reference_half_rate", "p_unr_ref", False),
+    ("p_unr_v14", "compression_40x40_unrestricted", "verlet_1.4", "p_unr_ref", False),
+    ("p_unr_ad", "compression_40x40_unrestricted", "default", "p_unr_ref", False),
+    ("p_res_ref", "compression_40x40_restricted", "reference", "p_res_ref", False),
+    ("p_res_half", "compression_40x40_restricted", "reference_half_rate", "p_res_ref", False),
+    ("p_res_v14", "compression_40x40_restricted", "verlet_1.4", "p_res_ref", False),
+    ("p_res_ad", "compression_40x40_restricted", "default", "p_res_ref", False),
+    ("t_h40_ref", "tension_40x40", "reference", "t_h40_ref", True),
+    ("t_h40_half", "tension_40x40", "reference_half_rate", "t_h40_ref", True),
+    ("t_h40_v14", "tension_40x40", "default", "t_h40_ref", True),
+    ("t_h40_ad", "tension_40x40", "adaptive", "t_h40_ref", True),
+    ("t_d10_ref", "micro_tension_d10", "reference", "t_d10_ref", True),
+    ("t_d10_v14", "micro_tension_d10", "default", "t_d10_ref", True),
+    ("t_d10_ad", "micro_tension_d10", "adaptive", "t_d10_ref", True),
+]
+
+COLUMNS = ["scene", "settings", "steps", "wall_s", "peak_rel_error", "strain_at_peak_rel", "curve_rel_l2",
+           "pre_peak_rel_l2", "post_peak_rel_l2", "dw_max_diff", "dissipated_rel", "broken_a", "broken_m",
+           "broken_i", "crack_jaccard"]
+
+
+def steps_of(run):
+    with open(os.path.join(run, "status.txt"), encoding="utf-8") as f:
+        line = f.readline()
+    return int(line.split(" at step ")[1].split(",")[0])
+
+
+def wall_of(log):
+    """/usr/bin/time's "<seconds> s" (run.sh), else the solver's own profile total (stages only)."""
+    with open(log, encoding="utf-8") as f:
+        lines = f.read().strip().splitlines()
+    if lines and lines[-1].endswith(" s") and lines[-1].split()[0].replace(".", "", 1).isdigit():
+        return float(lines[-1].split()[0])
+    for line in lines:
+        if line.startswith("profile: "):
+            return float(line.split(", ")[1].split()[0])
+    return float("nan")
+
+
+def main():
+    runs = sys.argv[1]
+    commit = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True,
+                            cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()
+    cpu = "unknown"
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    print("# bench/time_to_solution/results.csv: made by table.py from the runs of run.sh (docs/time-to-solution.md)")
+    print("# machine: %s, %d cores, %s; commit %s" % (cpu, os.cpu_count() or 0, platform.platform(), commit))
+    print(",".join(COLUMNS))
+    for name, scene, settings, ref, tension in ROWS:
+        run = os.path.join(runs, name)
+        if not os.path.isfile(os.path.join(run, "final.dsnap")):
+            continue
+        m = compare(os.path.join(runs, ref), run, tension)
+        m.setdefault("dw_max_diff", float("nan"))
+        row = {"scene": scene, "settings": settings, "steps": steps_of(run), "wall_s": wall_of(run + ".log")}
+        row.update(m)
+        print(",".join(("%.4g" % row[c]) if isinstance(row[c], float) else str(row[c]) for c in COLUMNS))
+
+
+if __name__ == "__main__":
+    main()
