@@ -47,7 +47,7 @@ namespace {
 
 Domain make_domain(const MeshConfig& c, const config::Schema& s, std::vector<Vec2>& nodes) {
   if (c.shape == "rectangle") {
-    if (s.was_set("domain.geo_file")) s.fail("domain.geo_file", "is only used when domain.shape is gmsh");
+    if (!c.geo_file.empty()) s.fail("domain.geo_file", "is only used when domain.shape is gmsh");
     if (c.seed_source == "gmsh_nodes") s.fail("seeds.source", "gmsh_nodes needs domain.shape: gmsh");
     return Domain::rectangle(0.0, 0.0, c.width, c.height);
   }
@@ -95,9 +95,11 @@ MeshResult generate_particle_mesh(const MeshConfig& c, const config::Schema& s) 
   r.profile.domain = lap(clock);
 
   if (c.seed_source == "random") {
-    if (s.was_set("particles.count") && s.was_set("particles.mean_area"))
+    // count 0 means "from particles.mean_area" (as --print-default-config
+    // prints it, so that a printed default loads back); a count with a mean
+    // area given as well is ambiguous.
+    if (c.count > 0 && s.was_set("particles.mean_area"))
       s.fail("particles.mean_area", "give particles.count or particles.mean_area, not both");
-    if (s.was_set("particles.count") && c.count == 0) s.fail("particles.count", "zero particles requested");
     const double n_real = c.count > 0 ? static_cast<double>(c.count) : std::round(area / c.mean_area);
     if (n_real < 1.0) {
       std::ostringstream m;

@@ -17,6 +17,13 @@ For each RUN (a dem-solve run directory) prints, against REFERENCE_RUN:
   dw_max_diff           (--tension) max |σ/σ_peak,ref − σ_ref/σ_peak,ref| at equal Δw
                         (dw_rows: top and bottom rows, the paper's §5 definition) after the peak
 Compression is taken positive. Every measure is computed from history.csv and final.dsnap.
+
+    compare.py --ensemble REFERENCE_STUDY STUDY
+
+compares two runs/ folders of the same study (e.g. micro_compression of the studies Makefile, one
+run/ per seed): the mean curve ⟨sim*i⟩ of each (the seeds' curves averaged on common strains, up
+to the shortest run's end, as studies/scripts/report.py draws it), its peak and strain at the peak,
+the relative L2 of the mean curves, and the mean of the seeds' own peaks.
 """
 import argparse
 import math
@@ -100,7 +107,36 @@ def compare(ref, run, tension):
     return out
 
 
+def mean_curve(study_runs):
+    """⟨sim*i⟩ of the run folders (each holding run/history.csv) on 200 common strains."""
+    curves = [curve(os.path.join(d, "run"))[1:] for d in study_runs]
+    emax = min(max(e) for e, _ in curves)
+    grid = [emax * i / 200 for i in range(201)]
+    vals = [interpolate(*monotone(e, s), grid) for e, s in curves]
+    mean = [sum(v[k] for v in vals) / len(vals) for k in range(len(grid))]
+    peaks = [max(s) for _, s in curves]
+    return grid, mean, peaks
+
+
+def compare_ensembles(ref_dir, dir_):
+    def done(d, n):  # a finished run (a running one has a history but no final state)
+        return os.path.isfile(os.path.join(d, n, "run", "final.dsnap"))
+    names = sorted(n for n in os.listdir(ref_dir) if done(ref_dir, n) and done(dir_, n))
+    gr, mr, pr = mean_curve([os.path.join(ref_dir, n) for n in names])
+    g, m, p = mean_curve([os.path.join(dir_, n) for n in names])
+    ir, i = peak_index(mr), peak_index(m)
+    out = {"seeds": " ".join(names), "mean_curve_peak_rel": (m[i] - mr[ir]) / mr[ir],
+           "mean_curve_strain_at_peak_rel": (g[i] - gr[ir]) / gr[ir],
+           "mean_curve_rel_l2": rel_l2(gr, mr, g, m, 0.0, min(gr[-1], g[-1])),
+           "mean_of_peaks_rel": (sum(p) / len(p) - sum(pr) / len(pr)) / (sum(pr) / len(pr)),
+           "reference_mean_curve_peak_MPa": mr[ir] / 1e6, "mean_curve_peak_MPa": m[i] / 1e6}
+    print("  ".join("%s %s" % (k, ("%.4g" % v) if isinstance(v, float) else v) for k, v in out.items()))
+
+
 def main():
+    if len(sys.argv) == 4 and sys.argv[1] == "--ensemble":
+        compare_ensembles(sys.argv[2], sys.argv[3])
+        return
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("reference")
     ap.add_argument("runs", nargs="+")

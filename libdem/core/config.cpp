@@ -195,7 +195,13 @@ void Schema::path(const std::string& key, std::string* target, std::string def, 
   Field& f = add(key, "path", "", std::move(doc));
   f.required = required;
   const std::string fk = full(key);
-  f.assign = [this, target, fk](const YAML::Node& n, const Location& at) {
+  f.assign = [this, target, fk, required](const YAML::Node& n, const Location& at) {
+    // An optional path may be given empty: "none", as --print-default-config
+    // prints it (so that a printed default is accepted back; issue 26).
+    if (!required && n.IsScalar() && n.Scalar().empty()) {
+      target->clear();
+      return;
+    }
     if (!n.IsScalar() || n.Scalar().empty()) throw ConfigError(at, fk, "expected a file path");
     std::filesystem::path p(n.Scalar());
     if (p.is_relative() && !base_dir_.empty() && at.file != "--set") p = std::filesystem::path(base_dir_) / p;
@@ -297,7 +303,13 @@ void Schema::load_map_entry(const YAML::Node& key_node, const YAML::Node& value,
         }
         items_[key] = std::move(items);
       } else {
-        if (value.IsNull()) throw ConfigError(at, full(key), "has no value");
+        if (value.IsNull()) {
+          // A required key left empty is the placeholder --print-default-config
+          // writes: still missing (a later file or --set may give it; if none
+          // does, check_required says so). Any other key must have a value.
+          if (f->required) return;
+          throw ConfigError(at, full(key), "has no value");
+        }
         f->assign(value, location_of(value, file));
       }
       set_at_[key] = at;

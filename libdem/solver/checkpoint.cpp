@@ -4,6 +4,7 @@
 #include "libdem/core/output.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <csignal>
 #include <signal.h>
 
@@ -59,6 +60,14 @@ RunProgress decode_checkpoint(const std::string& bytes, const std::string& file,
   if (progress.history_csv.empty() || progress.history_csv.back() != '\n')
     throw FileFormatError(file, "checkpoint history is empty or cut in the middle of a row");
   (void)Snapshot::decode(progress.last_good_snapshot, file + " (last good snapshot)");
+  // The run continues with its config's time step (the config hash pins it,
+  // but a checkpoint can be edited and re-checksummed).
+  const double dt = snap.f64("time", 3)[1], dt_config = solver.time_step();
+  if (!(std::abs(dt - dt_config) <= 1e-12 * dt_config)) {
+    char why[160];
+    std::snprintf(why, sizeof why, "snapshot time step %.6g s differs from the config's %.6g s", dt, dt_config);
+    throw FileFormatError(file, why);
+  }
   solver.load_state(snap);
   return progress;
 }

@@ -92,9 +92,11 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
          "c of mass-proportional viscous damping, F = -c m v on every free dof (0: off; quasi-static regime only; "
          "c dt < 1)",
          Range::at_least(0));
-  s.real("quasi_static.kinetic_limit", &c.quasi_static_kinetic_limit, 0.0, "1",
-         "kinetic energy over the stored elastic energy (bonds and contacts) above which a quasi-static run has left "
-         "its regime, checked at every history row once past the loading ramp (0: off; docs/time-to-solution.md)",
+  s.real("quasi_static.kinetic_limit", &c.quasi_static_kinetic_limit, 3.0e-3, "1",
+         "fluctuating kinetic energy over the stored elastic energy (bonds and contacts) above which a quasi-static "
+         "run has left its regime, checked at every history row past the loading ramp while the specimen is loaded "
+         "(uniaxial test: up to its peak); 3e-3 is 2.5 x the highest value of the slow §5 reference (0: off; "
+         "docs/time-to-solution.md)",
          Range::at_least(0));
   s.text("quasi_static.action", &c.quasi_static_action, "warn",
          "past quasi_static.kinetic_limit: warn (stderr at the first such row, status.txt at the end) or stop the "
@@ -160,7 +162,7 @@ void validate_scene_config(const config::Schema& s, const SceneConfig& c, bool r
     if (c.rate_control != "off")
       s.fail("loading.rate_control", std::string("an adaptive loading rate changes a dynamic answer, and ") + why +
                                          "; set run.regime: quasi_static if the equilibrium path is what is sought");
-    if (c.quasi_static_kinetic_limit > 0.0 && c.regime == "dynamic")
+    if (!resolved && c.quasi_static_kinetic_limit > 0.0 && c.regime == "dynamic" && s.was_set("quasi_static.kinetic_limit"))
       s.fail("quasi_static.kinetic_limit", std::string("a quasi-static check in a scene declared dynamic"));
   }
   // A resolved config (a run directory's config.yaml, --restart) lists every

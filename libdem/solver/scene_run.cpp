@@ -310,6 +310,16 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   // accelerates, the kinetic share of the first rows is large by design).
   const double check_from = cfg.uniaxial.enabled ? cfg.uniaxial.ramp_time : 0.0;
   std::string regime_warning; // status.txt's line once the check has spoken
+  // Where the check applies: the uniaxial test up to its peak (while the
+  // stress is within 5 % of its running peak; the breakdown after it is
+  // dynamic whatever the rate: the §5 reference reaches a kinetic share of
+  // 0.64 there), other scenes while the stored elastic energy is at least half
+  // the work put in (loaded, not yet breaking).
+  auto loaded_quasi_statically = [&]() {
+    if (uniaxial) return std::abs(uniaxial->stress()) >= 0.95 * std::abs(uniaxial->peak_stress());
+    const EnergyLedger& e = s.energy();
+    return e.bond_elastic + e.contact_elastic >= 0.5 * std::abs(e.prescribed_work + e.external_work);
+  };
   // profile.csv (output.profile): cumulative stage seconds per history row.
   std::string profile_text;
   auto profile_row = [&]() {
@@ -358,6 +368,9 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
       uniaxial->load_state(Snapshot::decode(read_file(dir + kCheckpointFile), dir + kCheckpointFile),
                            dir + kCheckpointFile);
     history.text = std::move(resumed.history_csv);
+    // The quasi-static check spoke before the checkpoint: its line is in the history.
+    if (const auto at = history.text.find("\n# warning: step "); at != std::string::npos)
+      regime_warning = history.text.substr(at + 3, history.text.find('\n', at + 1) - at - 2);
     last_good.bytes = std::move(resumed.last_good_snapshot);
     last_good.encoded = true;
     std::printf("%s: restarting %s at step %zu, t = %.6g s\n", tool_name.c_str(), dir.c_str(), s.step_count(), s.time());
@@ -431,7 +444,8 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
       // a kinetic share above quasi_static.kinetic_limit means the run has
       // left its regime: said once on stderr and in status.txt, or the run
       // stops there as unstable (quasi_static.action = stop).
-      if (quasi_static && cfg.quasi_static_kinetic_limit > 0.0 && regime_warning.empty() && s.time() > check_from) {
+      if (quasi_static && cfg.quasi_static_kinetic_limit > 0.0 && regime_warning.empty() && s.time() > check_from &&
+          loaded_quasi_statically()) {
         const double share = kinetic_share(s);
         if (share > cfg.quasi_static_kinetic_limit) {
           char why[320];
@@ -441,6 +455,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
                         step, s.time(), share, cfg.quasi_static_kinetic_limit);
           if (cfg.quasi_static_action == "stop") stop_unstable(why);
           regime_warning = std::string("warning: ") + why + "\n";
+          history.text += "# " + regime_warning; // also says it in the file, and survives a restart
           if (progress) std::fprintf(stderr, "\n");
           std::fprintf(stderr, "%s: %s", tool_name.c_str(), regime_warning.c_str());
         }

@@ -840,6 +840,21 @@ void Solver::load_state(const Snapshot& s) {
   const auto& step = s.i64("step", 1);
   if (step[0] < 0) throw FileFormatError(file, "snapshot step is negative");
   const auto& t = s.f64("time", 3);
+  // A snapshot's clock must be consistent with itself (issue 26: a zero step
+  // restarted and "completed" at once, a negative one never ended): Δt > 0,
+  // t ≥ 0, and t the sum of `step` steps of Δt (to round-off). A restart also
+  // checks Δt against the config (checkpoint.cpp).
+  char why[200];
+  if (!(t[1] > 0.0) || !std::isfinite(t[1]) || !(t[0] >= 0.0) || !std::isfinite(t[0])) {
+    std::snprintf(why, sizeof why, "snapshot time or time step is not a valid number (t = %.6g s, dt = %.6g s)", t[0],
+                  t[1]);
+    throw FileFormatError(file, why);
+  }
+  if (std::abs(t[0] - static_cast<double>(step[0]) * t[1]) > 1e-6 * std::max(t[0], t[1])) {
+    std::snprintf(why, sizeof why, "snapshot time %.6g s is not its %lld steps of %.6g s", t[0],
+                  static_cast<long long>(step[0]), t[1]);
+    throw FileFormatError(file, why);
+  }
   step_ = static_cast<std::size_t>(step[0]);
   time_ = t[0];
   dt_ = t[1];

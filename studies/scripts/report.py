@@ -471,7 +471,9 @@ def micro_compression(meta, runs, figs):
             du = u[0].post_peak_strain_to(0.8)
             du_rel = du / u[0].peak_strain if du else None
             ours = sum(soft_rel) / len(soft_rel) if soft_rel else None
-            cmp_txt = "strain peak → 0.8 σ_peak over peak strain: microstructure %s (%d of %d seeds reached it), §4 unrestricted %s" % (
+            cmp_txt = ("strain peak → 0.8 σ_peak over peak strain: microstructure %s (%d of %d seeds reached it), "
+                       "§4 unrestricted %s (no margin: the time step or the loading rate alone moves either side by "
+                       "up to 0.03, docs/time-to-solution.md §4.1)") % (
                 fmt(ours, "%.2f"), len(soft_rel), len(runs), fmt(du_rel, "%.2f"))
             cmp_ok = (ours > du_rel) if (ours is not None and du_rel is not None) else None
     # Where the interfaces fail: share of class (i) among detached vs all bonds of sim*1.
@@ -671,10 +673,19 @@ def assemble(out_dir, report, parts, figures=None):
              "Each table says per statement of the paper whether this study agrees, with the number; "
              "“n/a” marks statements the runs cannot decide (too short, no experiment data, visual only). "
              "Nothing was tuned to make a statement pass.", ""]
-    part_variant = {}
+    part_variant, part_settings = {}, set()
     for part in parts:
         with open(os.path.join(os.path.dirname(os.path.abspath(part)), "study.json"), encoding="utf-8") as f:
-            part_variant[part] = json.load(f)["variant"]
+            meta = json.load(f)
+            part_variant[part] = meta["variant"]
+            part_settings.add(meta.get("settings", "default"))
+    if part_settings == {"paper"}:
+        lines += ["Settings: **paper** (Gear 6 at 5e-7 s and the loading as written; the §5 studies with their "
+                  "settings before issue 20: `make SETTINGS=paper`, docs/time-to-solution.md).", ""]
+    else:
+        lines += ["Settings: **default** (the scene configs': velocity Verlet at 1.4 × its estimated critical step, "
+                  "the compression tests with the adaptive loading rate; the beams-vs-interfaces study with the "
+                  "paper's Gear 6; docs/time-to-solution.md). The paper's settings: `make SETTINGS=paper`.", ""]
     variants = set(part_variant.values())
     if variants == {"quick"}:
         lines += ["**These are the quick variants** (small specimens, 4–20 × faster loading, short runs; sizes in "

@@ -21,7 +21,9 @@ N=${2:-5}
 JOBS=${3:-1}
 PLATENS=${4:-paper}
 HEIGHTS=${HEIGHTS:-72 64 40 30 20 10}
-SUFFIX="" # of the scene config: configs/tests/tension_40x<h>$SUFFIX.yaml
+SUFFIX="" # of the scene config: configs/tests/paper/tension_40x<h>$SUFFIX.yaml
+# (the paper's Gear 6 at 5e-7 s, with which docs/uniaxial.md's ensembles were run;
+# docs/time-to-solution.md)
 case "$PLATENS" in
   paper) OUT=out/uniaxial/ensemble; SETS="" ;;
   restricted) OUT=out/uniaxial/ensemble_restricted; SETS="--set uniaxial.platen=restricted" ;;
@@ -38,7 +40,7 @@ one() { # height seed
   [ -f "$dir/status.txt" ] && return 0
   [ -f "$mesh" ] || "$BUILD/bin/dem-mesh" --config configs/mesh/plate_40x$h.yaml --set seeds.random_seed=$s \
     --set output.file="$PWD/$mesh" --force > "$dir.mesh.log" 2>&1
-  nice -n 5 "$BUILD/bin/dem-solve" --config configs/tests/tension_40x$h$SUFFIX.yaml --force --set run.threads=1 \
+  nice -n 5 "$BUILD/bin/dem-solve" --config configs/tests/paper/tension_40x$h$SUFFIX.yaml --force --set run.threads=1 \
     --set run.seed=$s --set mesh.file="$PWD/$mesh" --set output.progress=false --set output.snapshot_every=0 \
     $SETS $EXTRA_SETS --set output.run_dir="$PWD/$dir" > "$dir.log" 2>&1 || echo "FAILED: plate 40x$h seed $s ($dir.log)"
   # dem-solve's ledger check (stability.energy_tolerance): the run finished but is not to be trusted.

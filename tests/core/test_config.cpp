@@ -129,3 +129,25 @@ TEST_CASE("config: include loads other files first and the includer overrides", 
   declare(s3, d3);
   CHECK_THROWS_WITH(s3.load_file(dir + "/loop.yaml", {}), Catch::Contains("nested more than 8"));
 }
+
+TEST_CASE("config: an empty optional path means none, an empty required path is refused", "[core][config]") {
+  // --print-default-config prints an unset optional path as "", and a printed
+  // default must load back (issue 26 §6).
+  std::string optional = "x.yaml", required;
+  Schema s;
+  s.path("summary", &optional, "", "optional output");
+  s.path("mesh", &required, "", "required input", true);
+  s.load_text("summary: \"\"\nmesh: m.vtp\n", "t.yaml", {});
+  CHECK(optional.empty());
+  CHECK(required == "m.vtp");
+  std::string a, b;
+  Schema t;
+  t.path("summary", &a, "", "optional output");
+  t.path("mesh", &b, "", "required input", true);
+  try {
+    t.load_text("mesh: \"\"\n", "t.yaml", {});
+    FAIL("an empty required path was accepted");
+  } catch (const dem::ConfigError& e) {
+    CHECK(std::string(e.what()).find("t.yaml:1: mesh: expected a file path") != std::string::npos);
+  }
+}

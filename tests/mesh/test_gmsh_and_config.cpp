@@ -120,7 +120,9 @@ TEST_CASE("bad configs are rejected with file, line and key", "[mesh][config]") 
   CHECK_THAT(config_error("domain:\n  widht: 0.4\n"), Contains("t.yaml:2") && Contains("domain.widht") && Contains("did you mean 'domain.width'"));
   CHECK_THAT(config_error("domain:\n  width: wide\n"), Contains("t.yaml:2") && Contains("domain.width"));
   CHECK_THAT(config_error("domain:\n  width: -1\n"), Contains("t.yaml:2") && Contains("domain.width"));
-  CHECK_THAT(config_error("particles:\n  count: 0\n"), Contains("t.yaml:2") && Contains("particles.count") && Contains("zero particles"));
+  // count 0 is "from particles.mean_area" (the printed default), not an error.
+  CHECK(config_error("particles:\n  count: 0\n") == "(no error)");
+  CHECK_THAT(config_error("particles:\n  count: -5\n"), Contains("t.yaml:2") && Contains("particles.count"));
   CHECK_THAT(config_error("particles:\n  mean_area: 1.0\n"), Contains("t.yaml:2") && Contains("particles.mean_area") && Contains("zero particles"));
   CHECK_THAT(config_error("particles:\n  count: 10\n  mean_area: 1e-4\n"), Contains("particles.mean_area") && Contains("not both"));
   CHECK_THAT(config_error("merge:\n  min_edge_fraction: 0.7\n"), Contains("t.yaml:2") && Contains("merge.min_edge_fraction"));

@@ -84,6 +84,13 @@ if(TARGET dem-post)
   set_tests_properties(robustness:determinism:dem-post PROPERTIES LABELS robustness FIXTURES_REQUIRED robust_run)
 endif()
 
+# Every tool's printed default config is accepted back with only its inputs and outputs set.
+if(TARGET dem-mesh AND TARGET dem-microstructure AND TARGET dem-post)
+  add_test(NAME robustness:cli:printed-defaults
+           COMMAND bash ${here}/printed_defaults.sh ${CMAKE_BINARY_DIR}/bin ${work}/printed_defaults)
+  set_tests_properties(robustness:cli:printed-defaults PROPERTIES LABELS robustness)
+endif()
+
 # --help documents --restart and every exit code, 7 (interrupted) included.
 add_test(NAME robustness:cli:dem-solve-help COMMAND dem-solve --help)
 set_tests_properties(robustness:cli:dem-solve-help PROPERTIES LABELS robustness

@@ -59,6 +59,43 @@ sed -i 's/^  density: .*/  density: 2600.0/' "$work/run/config.yaml"
 expect 4 "config.yaml: does not re-resolve to itself|checkpoint belongs to another config" -- "$solve" --restart "$work/run"
 cp "$work/config.yaml.orig" "$work/run/config.yaml"
 
+# A checkpoint whose clock is wrong but whose checksum is valid (issue 26: a
+# zero step "completed" at once, a negative one never ended): the time record
+# (t, dt, 2/omega) rewritten and the FNV-1a checksum recomputed.
+set_clock() { # set_clock T DT: writes the checkpoint with that time and step
+  /usr/bin/python3 - "$work/good.dsnap" "$work/run/checkpoint.dsnap" "$1" "$2" <<'PY'
+import struct, sys
+src, dst, t, dt = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
+b = bytearray(open(src, "rb").read()[:-8])
+count = struct.unpack_from("<I", b, 12)[0]
+off = 16
+for _ in range(count):
+    (ln,) = struct.unpack_from("<H", b, off); off += 2
+    name = b[off:off + ln].decode(); off += ln
+    typ = b[off]; off += 1
+    (n,) = struct.unpack_from("<Q", b, off); off += 8
+    size = {1: 8, 2: 8, 3: 4, 4: 1}[typ]
+    if name == "time":
+        old = struct.unpack_from("<3d", b, off)
+        struct.pack_into("<3d", b, off, t if t >= 0 else old[0], old[1] if dt == "same" else float(dt), old[2])
+    off += n * size
+h = 0xcbf29ce484222325
+for c in b:
+    h = ((h ^ c) * 0x100000001b3) & 0xffffffffffffffff
+open(dst, "wb").write(bytes(b) + struct.pack("<Q", h))
+PY
+}
+for dt in 0 -1e-6 nan 1e-3; do
+  set_clock -1 "$dt"
+  before=$(snapshot_of "$work/run")
+  expect 4 "checkpoint.dsnap: (snapshot time or time step is not a valid number|snapshot time step .* differs from the config|checkpoint record 'time' is not finite)" \
+    -- "$solve" --restart "$work/run"
+  [[ "$(snapshot_of "$work/run")" == "$before" ]] || { echo "the run directory changed on a refused restart"; exit 1; }
+done
+set_clock 5.0 same
+expect 4 "checkpoint.dsnap: snapshot time 5 s is not its [0-9]+ steps of [0-9.e-]+ s" -- "$solve" --restart "$work/run"
+cp "$work/good.dsnap" "$work/run/checkpoint.dsnap"
+
 # And the intact checkpoint continues to the end.
 "$solve" --restart "$work/run" > /dev/null
 [[ -f "$work/run/final.dsnap" && ! -f "$work/run/checkpoint.dsnap" ]] || { echo "restart did not finish the run"; exit 1; }

@@ -57,6 +57,10 @@ add_test(NAME studies:make:list-full
          COMMAND ${DEM_STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_make.py list-full ${studies_dir}
                  ${CMAKE_BINARY_DIR}/studies-full-dryrun ${studies_bin})
 set_tests_properties(studies:make:list-full PROPERTIES LABELS "studies")
+add_test(NAME studies:make:settings
+         COMMAND ${DEM_STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_make.py settings ${studies_dir}
+                 ${CMAKE_BINARY_DIR}/studies-settings-dryrun ${studies_bin})
+set_tests_properties(studies:make:settings PROPERTIES LABELS "studies")
 add_test(NAME studies:make:dependants
          COMMAND ${DEM_STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_make.py dependants ${studies_dir}
                  ${studies_out} ${studies_bin})

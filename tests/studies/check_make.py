@@ -10,6 +10,11 @@
         it; pretending a study description changed reruns nothing (configs are
         rewritten only when their content changes); touching one generated run
         config makes only that run out of date, and `make` reruns only it.
+    check_make.py settings STUDIES_DIR OUT BIN
+        SETTINGS=paper generates the paper's integrator into every run config
+        (Gear 6 at 5e-7 s; the §5 studies Verlet at 0.5 of its limit, no rate
+        control; generated into OUT-paper), the default (into OUT) leaves the
+        scene configs' own; an unknown SETTINGS is refused.
 """
 import os
 import re
@@ -99,8 +104,38 @@ def dependants(studies, out, bin_dir):
     print("ok: touching one run config reran only that run")
 
 
+def settings(studies, out, bin_dir):
+    sys.path.insert(0, os.path.join(studies, "scripts"))
+    from history import resolved_yaml  # the include merge the tools do
+
+    def solve_keys(root, study, run):
+        return resolved_yaml(os.path.join(root, study, "runs", run, "solve.yaml"))
+
+    paper = out + "-paper"
+    for target, extra in ((out, []), (paper, ["SETTINGS=paper"])):
+        r = make(studies, target, bin_dir, "-n", *extra, variant="full")
+        if r.returncode != 0:
+            fail("make -n VARIANT=full %s: %s" % (" ".join(extra), r.stderr[-500:]))
+    for study, run in (("tension_size", "h40"), ("compression_platens", "unrestricted")):
+        d, p = solve_keys(out, study, run), solve_keys(paper, study, run)
+        if d.get("integrator", {}).get("scheme") == "gear6" or "dt" in d.get("time", {}):
+            fail("%s/%s: the default settings carry the paper's integrator: %s" % (study, run, d.get("integrator")))
+        if p["integrator"]["scheme"] != "gear6" or float(p["time"]["dt"]) != 5e-7:
+            fail("%s/%s: SETTINGS=paper is not Gear 6 at 5e-7 s: %s %s" % (study, run, p["integrator"], p["time"]))
+    d, p = solve_keys(out, "micro_compression", "s1"), solve_keys(paper, "micro_compression", "s1")
+    if d["loading"]["rate_control"] != "kinetic_share":
+        fail("micro_compression: the default has no adaptive loading rate: %s" % d.get("loading"))
+    if p["loading"]["rate_control"] != "off" or float(p["time"]["dt_fraction"]) != 0.5:
+        fail("micro_compression: SETTINGS=paper is not the pre-issue-20 setting: %s %s" % (p["loading"], p["time"]))
+    r = make(studies, out, bin_dir, "-n", "SETTINGS=fast", variant="full")
+    if r.returncode == 0 or "SETTINGS must be default or paper" not in r.stderr:
+        fail("SETTINGS=fast was not refused: %s" % r.stderr[-300:])
+    print("ok: SETTINGS=paper gives the paper's integrator, the default the scene configs'")
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 5 or sys.argv[1] not in ("list-full", "dependants"):
+    modes = {"list-full": list_full, "dependants": dependants, "settings": settings}
+    if len(sys.argv) != 5 or sys.argv[1] not in modes:
         print(__doc__)
         sys.exit(2)
-    {"list-full": list_full, "dependants": dependants}[sys.argv[1]](*sys.argv[2:])
+    modes[sys.argv[1]](*sys.argv[2:])

@@ -50,7 +50,7 @@ dem_mesh_bad_input(misspelt_section 3 "bad.yaml:1: domian: unknown key \\(did yo
 dem_mesh_bad_input(wrong_type 3 "bad.yaml:2: domain.height: " "domain:\\n  height: tall\\n")
 dem_mesh_bad_input(out_of_range 3 "bad.yaml:3: seeds.lloyd_iterations: " "seeds:\\n  random_seed: 4\\n  lloyd_iterations: -2\\n")
 dem_mesh_bad_input(bad_choice 3 "bad.yaml:2: domain.shape: 'disc' is not one of" "domain:\\n  shape: disc\\n")
-dem_mesh_bad_input(zero_particles 3 "bad.yaml:2: particles.count: zero particles" "particles:\\n  count: 0\\n")
+dem_mesh_bad_input(negative_particles 3 "bad.yaml:2: particles.count: " "particles:\\n  count: -5\\n")
 dem_mesh_bad_input(area_too_large 3 "bad.yaml:2: particles.mean_area: gives zero particles"
                    "particles:\\n  mean_area: 0.5\\n")
 dem_mesh_bad_input(tolerance_too_large 3 "bad.yaml:2: merge.min_edge_fraction: "

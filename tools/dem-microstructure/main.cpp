@@ -13,6 +13,7 @@
 #include "libdem/core/output.hpp"
 #include "libmesh/microstructure_tool.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -26,6 +27,24 @@ int main(int argc, char** argv) {
     if (!dem::parse_command_line(argc, argv, info, schema, cl)) return 0;
     schema.load_file(cl.config_file, cl.overrides);
 
+    // No output may be an input or the other output (issue 26: a summary path
+    // equal to the mesh path overwrote one output with the other), whatever
+    // --force says; compared after resolving links and relative parts.
+    {
+      namespace fs = std::filesystem;
+      std::error_code ec;
+      const auto same = [&](const std::string& a, const std::string& b) {
+        return !a.empty() && !b.empty() && fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+      };
+      if (same(cfg.output_mesh, cfg.input_mesh))
+        schema.fail("output.mesh", "is the input mesh (input.mesh): write the overlay to another file");
+      if (same(cfg.output_summary, cfg.input_mesh))
+        schema.fail("output.summary", "is the input mesh (input.mesh): choose another file");
+      if (same(cfg.output_summary, cfg.output_mesh))
+        schema.fail("output.summary", "is the same file as output.mesh: choose another file");
+      if (same(cfg.output_mesh, cfg.image_file))
+        schema.fail("output.mesh", "is the input image (image.file): choose another file");
+    }
     // Refuse to overwrite before doing any work; nothing is written on error.
     dem::prepare_output_path(cfg.output_mesh, cl.force);
     if (!cfg.output_summary.empty()) dem::prepare_output_path(cfg.output_summary, cl.force);

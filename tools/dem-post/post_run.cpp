@@ -224,6 +224,25 @@ PostSummary run_post(const PostConfig& cfg, const config::Schema& schema, bool f
         schema.fail("crack_map.snapshot", "snapshot index " + std::to_string(cfg.crack_map_snapshot) + " is out of range: " +
                                               r.dir + " has " + std::to_string(r.snapshots.size()) + " snapshots (0 … " +
                                               std::to_string(r.snapshots.size() - 1) + ")");
+  // The output folder must not be, contain or lie inside a run it reads:
+  // with --force it is replaced as a whole (issue 26: it replaced a run's
+  // history, snapshots and config with its own files).
+  {
+    std::error_code wc;
+    const fs::path out = fs::weakly_canonical(cfg.output_dir, wc);
+    for (const auto& r : runs) {
+      const fs::path run = fs::weakly_canonical(r.dir, wc);
+      const auto inside = [](const fs::path& a, const fs::path& b) { // a within or equal to b
+        auto ai = a.begin(), bi = b.begin();
+        for (; bi != b.end(); ++ai, ++bi)
+          if (ai == a.end() || *ai != *bi) return false;
+        return true;
+      };
+      if (inside(out, run) || inside(run, out))
+        schema.fail("output_dir", cfg.output_dir + " is, contains or lies inside the run " + r.dir +
+                                      " that it reads: choose another folder (with --force it would replace the run)");
+    }
+  }
   if (fs::exists(cfg.output_dir) && !force)
     throw Error(ExitCode::io_failure, cfg.output_dir + ": already exists; pass --force to overwrite it");
 

@@ -21,6 +21,8 @@ RunFiles open_run(const std::string& dir) {
   const std::string hist = dir + "/history.csv";
   if (!fs::exists(hist)) throw FileFormatError(dir, "not a run directory of dem-solve (no history.csv)");
   r.history = csv::read(hist);
+  if (r.history.rows.empty()) // a run killed before its first row, or a hand-made file
+    throw FileFormatError(hist, "has no data rows (only its header): nothing to post-process");
   std::vector<std::string> snaps;
   if (fs::is_directory(dir + "/snapshots"))
     for (const auto& e : fs::directory_iterator(dir + "/snapshots"))

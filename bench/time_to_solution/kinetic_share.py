@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""The fluctuating kinetic share q of a run, from its snapshots (docs/time-to-solution.md).
+
+    kinetic_share.py RUN [RUN ...]
+
+q = KE_f / (E_bond + E_contact) as dem-solve's controller and quasi-static check compute it
+(libdem/solver/load_rate_controller.cpp): the kinetic energy, rotations included, less that of
+the mass-weighted best affine fit of the particles' velocities, over the elastic energy stored
+(the history row of the snapshot's step). For runs made without the controller, whose
+history.csv has no kinetic_share column. Prints the largest q before and after the peak stress
+and the median and 90th percentile before it. Needs numpy (Debian's python3-numpy).
+"""
+import argparse
+import glob
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "studies", "scripts"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "studies", "uniaxial"))
+from analyse import snapshot  # noqa: E402
+from history import read_history  # noqa: E402
+
+
+def fluctuating_share(snap, stored):
+    n = len(snap["mass"])
+    m = np.array(snap["mass"])
+    x = np.array(snap["derivative_0"])
+    v = np.array(snap["derivative_1"])
+    pos = np.stack([x[:n], x[n:2 * n]], 1)
+    vel = np.stack([v[:n], v[n:2 * n]], 1)
+    mt = m.sum()
+    centre = (m[:, None] * pos).sum(0) / mt
+    mean_v = (m[:, None] * vel).sum(0) / mt
+    d, u = pos - centre, vel - mean_v
+    a = (m[:, None, None] * d[:, :, None] * d[:, None, :]).sum(0)
+    b = (m[:, None, None] * u[:, :, None] * d[:, None, :]).sum(0)
+    g = b @ np.linalg.inv(a)
+    ke = 0.5 * (m * (vel ** 2).sum(1)).sum() + 0.5 * (np.array(snap["inertia"]) * v[2 * n:] ** 2).sum()
+    affine = 0.5 * mt * (mean_v ** 2).sum() + 0.5 * np.trace(g @ b.T)
+    return (ke - affine) / stored
+
+
+def report(run):
+    h = read_history(os.path.join(run, "history.csv"))
+    row_of = {int(s): k for k, s in enumerate(h["step"])}
+    peak_step = h["step"][int(np.argmax(np.abs(h["stress"])))]
+    pre, post = [], []
+    for f in sorted(glob.glob(os.path.join(run, "snapshots", "step_*.dsnap"))):
+        step = int(os.path.basename(f)[5:15])
+        k = row_of.get(step)
+        if k is None or step == 0:
+            continue
+        stored = h["bond_elastic"][k] + h["contact_elastic"][k]
+        if stored <= 0:
+            continue
+        q = fluctuating_share(snapshot(f), stored)
+        (pre if step <= peak_step else post).append((q, step, abs(h["strain"][k])))
+    line = "%s: %d snapshots" % (run, len(pre) + len(post))
+    if pre:
+        q, step, eps = max(pre)
+        qs = [p[0] for p in pre]
+        line += "; before the peak max %.3g (step %d, strain %.3e), median %.3g, 90 %% %.3g" % (
+            q, step, eps, np.median(qs), np.percentile(qs, 90))
+    if post:
+        q, step, eps = max(post)
+        line += "; after it max %.3g (step %d, strain %.3e)" % (q, step, eps)
+    print(line)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    for run in ap.parse_args().runs:
+        report(run)
+
+
+if __name__ == "__main__":
+    main()
