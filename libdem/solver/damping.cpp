@@ -4,28 +4,21 @@
 
 namespace dem {
 
-void apply_damping(const DampingSettings& d, std::size_t dofs, const std::uint16_t* prescribed, const double* v,
-                   const double* inv_mass, double* accel, double* force) {
+void apply_damping(const DampingSettings& d, std::size_t dofs, const double* free, const double* v, double* accel,
+                   double* delta) {
   const double alpha = d.local, c = d.viscous;
   for (std::size_t k = 0; k < dofs; ++k) {
-    if (prescribed[k] != 0) {
-      force[k] = 0.0;
-      continue;
-    }
-    const double m = 1.0 / inv_mass[k];
-    // The unbalanced force is m·a (a already holds interactions, gravity and
-    // external forces); sign(0) = 0: a dof at rest takes no local damping.
-    const double f_unbalanced = m * accel[k];
-    const double sign_v = v[k] > 0.0 ? 1.0 : (v[k] < 0.0 ? -1.0 : 0.0);
-    const double f = -alpha * std::abs(f_unbalanced) * sign_v - c * m * v[k];
-    force[k] = f;
-    accel[k] += f * inv_mass[k];
+    // sign(v) with sign(0) = 0: a dof at rest takes no local damping.
+    const double sign_v = static_cast<double>(v[k] > 0.0) - static_cast<double>(v[k] < 0.0);
+    const double da = free[k] * (-alpha * std::abs(accel[k]) * sign_v - c * v[k]);
+    delta[k] = da;
+    accel[k] += da;
   }
 }
 
-double damping_power(std::size_t dofs, const double* force, const double* v) {
+double damping_power(std::size_t dofs, const double* mass, const double* delta, const double* v) {
   double p = 0.0;
-  for (std::size_t k = 0; k < dofs; ++k) p -= force[k] * v[k];
+  for (std::size_t k = 0; k < dofs; ++k) p -= mass[k] * delta[k] * v[k];
   return p;
 }
 

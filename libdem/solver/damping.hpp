@@ -39,14 +39,16 @@ struct DampingSettings {
   bool enabled() const { return local > 0.0 || viscous > 0.0; }
 };
 
-// Adds the damping accelerations to `accel` (3N) for the dofs whose
-// `prescribed` entry is 0, from the velocities `v` and the inverse masses
-// `inv_mass` (3N each), and stores the damping forces in `force` (3N; 0 on
-// prescribed dofs). Serial over the dofs in ascending order.
-void apply_damping(const DampingSettings& d, std::size_t dofs, const std::uint16_t* prescribed, const double* v,
-                   const double* inv_mass, double* accel, double* force);
+// Adds the damping accelerations Δa_k = F_d,k / m_k = −α|a_k| sign(v_k) − c v_k
+// to `accel` (3N) and stores them in `delta` (3N), times `free` (1 on a free
+// dof, 0 on a prescribed one), from the velocities `v`. No mass enters: the
+// local force is proportional to the unbalanced force m a, the viscous one
+// to m v. Branch-free over the dofs in ascending order (it vectorises).
+void apply_damping(const DampingSettings& d, std::size_t dofs, const double* free, const double* v, double* accel,
+                   double* delta);
 
-// Rate of dissipation −Σ F_d,k v_k of the forces `force` at the velocities `v`.
-double damping_power(std::size_t dofs, const double* force, const double* v);
+// Rate of dissipation −Σ m_k Δa_k v_k of the damping accelerations `delta`
+// at the velocities `v`, with the dof masses `mass` (m, m, I per particle).
+double damping_power(std::size_t dofs, const double* mass, const double* delta, const double* v);
 
 } // namespace dem

@@ -82,7 +82,7 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
     const DampingSettings& d = settings_.damping;
     if (!(d.local >= 0.0 && d.local < 1.0) || !(d.viscous >= 0.0) || !std::isfinite(d.viscous))
       throw Error(ExitCode::bad_config, "damping: local must lie in [0, 1) and viscous be non-negative");
-    f_damp_.assign(3 * n_, 0.0);
+    damp_delta_.assign(3 * n_, 0.0);
   }
   prescribed_by_.assign(3 * n_, 0);
   reactions_.assign(groups_.size(), {0.0, 0.0, 0.0});
@@ -105,6 +105,14 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
       has_external_forces_ = true; // platen friction enters as an external force (kinematics.hpp)
   for (std::size_t k = 0; k < 3 * n_; ++k)
     if (prescribed_by_[k] != 0) prescribed_dofs_.push_back(static_cast<std::uint32_t>(k));
+  if (!damp_delta_.empty()) {
+    damp_free_.resize(3 * n_);
+    damp_mass_.resize(3 * n_);
+    for (std::size_t k = 0; k < 3 * n_; ++k) {
+      damp_free_[k] = prescribed_by_[k] == 0 ? 1.0 : 0.0;
+      damp_mass_[k] = 1.0 / p_.inv_mass[k];
+    }
+  }
 
   double mean_d = 0.0;
   for (double d : p_.diameter) mean_d += d;
@@ -206,8 +214,7 @@ StepResult Solver::step() {
   lap(cpu, t0, profile_.bonds);
   gather_forces(t_new);
   if (settings_.damping.enabled())
-    apply_damping(settings_.damping, 3 * n_, prescribed_by_.data(), d_[1].data(), p_.inv_mass.data(), accel_.data(),
-                  f_damp_.data());
+    apply_damping(settings_.damping, 3 * n_, damp_free_.data(), d_[1].data(), accel_.data(), damp_delta_.data());
   lap(cpu, t0, profile_.boundary);
   correct();
   impose_kinematics(t_new);
@@ -633,10 +640,10 @@ StepResult Solver::account_energy() {
     p_sup += (m * accel_[k] - f_int_[k] - f_ext_[k] - m * g[k / n_]) * v[k];
   }
   // Particle damping: its forces of this step at the new velocities.
-  const double p_damp = f_damp_.empty() ? 0.0 : damping_power(3 * n_, f_damp_.data(), v);
+  const double p_damp = damp_delta_.empty() ? 0.0 : damping_power(3 * n_, damp_mass_.data(), damp_delta_.data(), v);
   if (step_ > 0) { // trapezoid rule over the step just taken
     const double h = 0.5 * dt_;
-    if (!f_damp_.empty()) energy_.damping_dissipated += h * (power_damping_ + p_damp);
+    if (!damp_delta_.empty()) energy_.damping_dissipated += h * (power_damping_ + p_damp);
     energy_.contact_elastic += h * (power_elastic_ + p_el);
     energy_.contact_dissipated += h * (power_dissipated_ + p_diss);
     energy_.external_work += h * (power_external_ + p_ext);
@@ -775,7 +782,7 @@ void Solver::save_state(Snapshot& s) const {
                                       power_external_, energy_supplied0_});
   // Particle damping (only scenes that have it): its work and last power; its
   // forces are recomputed by every step before they are used.
-  if (!f_damp_.empty()) s.put("damping", std::vector<double>{energy_.damping_dissipated, power_damping_});
+  if (!damp_delta_.empty()) s.put("damping", std::vector<double>{energy_.damping_dissipated, power_damping_});
   if (clock_.active) s.put("load_clock", std::vector<double>{clock_.t_c, clock_.tau_c, clock_.rate, clock_.slope, clock_.mark});
   std::string bond_state;
   if (bonds_) bonds_->save_state(bond_state);
@@ -882,7 +889,10 @@ void Solver::load_state(const Snapshot& s) {
   energy_.gravity_work = e[7], energy_.prescribed_work = e[8], energy_.external_work = e[9];
   power_elastic_ = e[10], power_dissipated_ = e[11], power_prescribed_ = e[12], power_external_ = e[13];
   energy_supplied0_ = e[14];
-  if (!f_damp_.empty()) {
+  // (A snapshot of a run without damping starts the damping's work at 0: a
+  // benchmark may profile such a state with damping on; a restart cannot
+  // meet the case, the config hash pins the damping.)
+  if (!damp_delta_.empty() && s.has("damping")) {
     const auto& dmp = s.f64("damping", 2);
     energy_.damping_dissipated = dmp[0], power_damping_ = dmp[1];
   }

@@ -223,7 +223,9 @@ private:
   std::array<std::vector<double>, 6> d_; // integrator derivatives, 3N each
   std::vector<double> x0_;               // initial poses
   std::vector<double> f_int_, f_ext_, accel_; // 3N
-  std::vector<double> f_damp_;                // 3N damping forces, only with damping
+  // Only with particle damping (damping.hpp), 3N each: this step's damping
+  // accelerations, 1 on free dofs and 0 on prescribed ones, and the dof masses.
+  std::vector<double> damp_delta_, damp_free_, damp_mass_;
   std::vector<std::uint16_t> prescribed_by_; // 3N: 0 free, else group index + 1
   std::vector<std::uint32_t> prescribed_dofs_; // the dofs with prescribed_by_ != 0, ascending
   bool has_external_forces_ = false;

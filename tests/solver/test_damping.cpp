@@ -111,16 +111,20 @@ TEST_CASE("damping leaves prescribed dofs alone and is off by default", "[solver
   REQUIRE(peaks.size() >= 3);
   CHECK(peaks.back() / peaks[1] == Approx(1.0).epsilon(1e-5));
   CHECK(s->energy().damping_dissipated == 0.0);
-  // The function on a prescribed dof: no force, acceleration untouched.
-  const std::uint16_t prescribed[2] = {1, 0};
-  const double v[2] = {1.0, 1.0}, inv_mass[2] = {2.0, 2.0};
-  double accel[2] = {3.0, 3.0}, force[2] = {9.0, 9.0};
-  apply_damping({0.5, 0.0}, 2, prescribed, v, inv_mass, accel, force);
+  // The function on a prescribed dof: no change; a free one moving along a:
+  // a (1 − α); against a: a (1 + α); at rest: nothing.
+  const double free[4] = {0.0, 1.0, 1.0, 1.0};
+  const double v[4] = {1.0, 1.0, -1.0, 0.0}, mass[4] = {0.5, 0.5, 0.5, 0.5};
+  double accel[4] = {3.0, 3.0, 3.0, 3.0}, delta[4] = {9.0, 9.0, 9.0, 9.0};
+  apply_damping({0.5, 0.0}, 4, free, v, accel, delta);
   CHECK(accel[0] == 3.0);
-  CHECK(force[0] == 0.0);
-  CHECK(force[1] == Approx(-0.5 * 1.5));       // −α |m a| sign(v), m = 0.5
-  CHECK(accel[1] == Approx(3.0 - 0.5 * 3.0)); // a (1 − α) for a along v
-  CHECK(damping_power(2, force, v) == Approx(0.75));
+  CHECK(delta[0] == 0.0);
+  CHECK(delta[1] == Approx(-1.5));          // −α |a| sign(v)
+  CHECK(accel[1] == Approx(3.0 * 0.5));
+  CHECK(accel[2] == Approx(3.0 * 1.5));
+  CHECK(accel[3] == 3.0);
+  // Power −Σ m Δa v: the dofs 1 and 2 each dissipate ½ · 1.5 · 1.
+  CHECK(damping_power(4, mass, delta, v) == Approx(1.5));
 }
 
 TEST_CASE("load clock: the warped history's displacement, velocity and acceleration agree", "[solver][loading]") {
