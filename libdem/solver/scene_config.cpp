@@ -92,11 +92,11 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
          "c of mass-proportional viscous damping, F = -c m v on every free dof (0: off; quasi-static regime only; "
          "c dt < 1)",
          Range::at_least(0));
-  s.real("quasi_static.kinetic_limit", &c.quasi_static_kinetic_limit, 3.0e-3, "1",
+  s.real("quasi_static.kinetic_limit", &c.quasi_static_kinetic_limit, 0.0, "1",
          "fluctuating kinetic energy over the stored elastic energy (bonds and contacts) above which a quasi-static "
          "run has left its regime, checked at every history row past the loading ramp while the specimen is loaded "
-         "(uniaxial test: up to its peak); 3e-3 is 2.5 x the highest value of the slow §5 reference (0: off; "
-         "docs/time-to-solution.md)",
+         "(uniaxial test: stress within 5 % of its running peak); 0: off (docs/time-to-solution.md: the §5 "
+         "compression's own breaking bursts reach 0.02 at the peak at any rate)",
          Range::at_least(0));
   s.text("quasi_static.action", &c.quasi_static_action, "warn",
          "past quasi_static.kinetic_limit: warn (stderr at the first such row, status.txt at the end) or stop the "

@@ -50,7 +50,7 @@ struct SceneConfig {
   // Quasi-static check (docs/time-to-solution.md): kinetic energy over the
   // stored elastic energy above this (at a history row, once past the
   // loading ramp) leaves the quasi-static regime; 0: off.
-  double quasi_static_kinetic_limit = 3.0e-3;
+  double quasi_static_kinetic_limit = 0.0;
   std::string quasi_static_action = "warn"; // warn | stop
   std::string rate_control = "off";         // off | kinetic_share (load_rate_controller.hpp)
   LoadRateSettings load_rate;
