@@ -86,9 +86,9 @@ endif()
 
 # Every tool's printed default config is accepted back with only its inputs and outputs set.
 if(TARGET dem-mesh AND TARGET dem-microstructure AND TARGET dem-post)
-  add_test(NAME robustness:cli:printed-defaults
+  add_test(NAME robustness:cli:printed-defaults-of-dem-mesh-microstructure-solve-post
            COMMAND bash ${here}/printed_defaults.sh ${CMAKE_BINARY_DIR}/bin ${work}/printed_defaults)
-  set_tests_properties(robustness:cli:printed-defaults PROPERTIES LABELS robustness)
+  set_tests_properties(robustness:cli:printed-defaults-of-dem-mesh-microstructure-solve-post PROPERTIES LABELS robustness)
 endif()
 
 # --help documents --restart and every exit code, 7 (interrupted) included.
