@@ -3,7 +3,7 @@
 # seed; §5 parameters, unrestricted platens, 0.025 1/s). With the paper's seven they say how well
 # seven samples estimate the seed-to-seed scatter of the peak: the report pools the fourteen peaks
 # (if micro_compression ran in the same OUT) and gives 90 % intervals of the coefficient of
-# variation. Not in the Makefile's default STUDIES (40 CPU-minutes at full size):
+# variation. Not in the Makefile's default STUDIES (25 CPU-minutes at full size; 40 before issue 20):
 #   make -C studies -j2 VARIANT=full STUDIES="micro_compression micro_compression_more_seeds" BIN=...
 study: micro_compression_more_seeds
 title: "§5.2.1 Microstructure compression, seven more seeds (8 … 14): how well seven seeds estimate the scatter"
