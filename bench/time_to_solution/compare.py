@@ -14,6 +14,8 @@ For each RUN (a dem-solve run directory) prints, against REFERENCE_RUN:
   broken_a/m/i          eliminated interfaces per class (a/m/i) at the end, run and reference
   crack_jaccard         |B ∩ B_ref| / |B ∪ B_ref| of the sets of eliminated interfaces (same
                         specimen: same bond indices); 1 = the same cracks
+  softening_08, _ref    strain from the peak to 0.8 σ_peak over the peak strain, run and
+                        reference (the measure of REPORT.md's "softening less pronounced")
   dw_max_diff           (--tension) max |σ/σ_peak,ref − σ_ref/σ_peak,ref| at equal Δw
                         (dw_rows: top and bottom rows, the paper's §5 definition) after the peak
 Compression is taken positive. Every measure is computed from history.csv and final.dsnap.
@@ -61,6 +63,12 @@ def rel_l2(xr, yr, x, y, lo, hi):
     return math.sqrt(num / den) if den > 0 else float("nan")
 
 
+def softening(eps, sig, ip):
+    """(ε where σ first falls below 0.8 σ_peak after the peak − ε_peak) / ε_peak, NaN if it never does."""
+    k = next((k for k in range(ip, len(sig)) if sig[k] < 0.8 * sig[ip]), None)
+    return (eps[k] - eps[ip]) / eps[ip] if k is not None else float("nan")
+
+
 def broken(run):
     s = snapshot(os.path.join(run, "final.dsnap"))
     states = s["bond_state"]
@@ -90,6 +98,7 @@ def compare(ref, run, tension):
     dr = interpolate(*monotone(er, hr["bond_dissipated"]), [end])[0]
     d = interpolate(*monotone(e, h["bond_dissipated"]), [end])[0]
     out["dissipated_rel"] = (d - dr) / dr if dr else float("nan")
+    out["softening_08"], out["softening_08_ref"] = softening(e, s, i), softening(er, sr, ir)
     b, census = broken(run)
     br, census_r = broken(ref)
     for name, c, cr in zip("ami", census, census_r):

@@ -9,6 +9,13 @@ the mass-weighted best affine fit of the particles' velocities, over the elastic
 (the history row of the snapshot's step). For runs made without the controller, whose
 history.csv has no kinetic_share column. Prints the largest q before and after the peak stress
 and the median and 90th percentile before it. Needs numpy (Debian's python3-numpy).
+
+    kinetic_share.py --rows RUN [RUN ...]
+
+reads instead the kinetic_share column that runs with the rate controller write at every history
+row, and prints its largest value at rows where the stress reaches a new running peak (after the
+first 1 ms); and, for every run, the most negative contact "elastic" energy over the largest
+prescribed work (the net work the contacts did, docs/time-to-solution.md §2).
 """
 import argparse
 import glob
@@ -70,11 +77,29 @@ def report(run):
     print(line)
 
 
+def report_rows(run):
+    h = read_history(os.path.join(run, "history.csv"))
+    line = "%s:" % run
+    if "kinetic_share" in h:
+        peak, best, at = 0.0, 0.0, None
+        for k, s in enumerate(abs(x) for x in h["stress"]):
+            new = s >= peak
+            peak = max(peak, s)
+            if h["time"][k] > 1e-3 and new and h["kinetic_share"][k] > best:
+                best, at = h["kinetic_share"][k], int(h["step"][k])
+        line += " max q at rows of a new running peak %.3g (step %s);" % (best, at)
+    work = max(abs(w) for w in h["prescribed_work"]) or float("nan")
+    line += " min contact elastic energy / work %.3f" % (min(h["contact_elastic"]) / work)
+    print(line)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--rows", action="store_true", help="from the history rows (see above), not the snapshots")
     ap.add_argument("runs", nargs="+")
-    for run in ap.parse_args().runs:
-        report(run)
+    a = ap.parse_args()
+    for run in a.runs:
+        (report_rows if a.rows else report)(run)
 
 
 if __name__ == "__main__":

@@ -32,7 +32,6 @@
 namespace dem {
 
 struct LoadRateSettings {
-  bool enabled = false;
   double max_factor = 10.0;       // r_max
   double kinetic_target = 1.0e-3; // q*
   long long interval = 100;       // steps between control points

@@ -54,7 +54,6 @@ std::string fmt(double v) {
 struct History {
   std::string text;
   UniaxialMonitor* uniaxial = nullptr; // extra columns of the uniaxial test
-  bool rate_control = false;           // columns of the load clock (load_rate_controller.hpp)
   void header(const Solver& s) {
     text = uniaxial ? uniaxial->header_comments() : std::string();
     text += "step [1],time [s],kinetic [J/m],contact_elastic [J/m],contact_dissipated [J/m],bond_elastic [J/m],"
@@ -67,7 +66,8 @@ struct History {
       for (const char* col : {"_reaction_x [N/m]", "_reaction_y [N/m]", "_moment [N]", "_displacement_x [m]",
                               "_displacement_y [m]", "_rotation [rad]"})
         text.append(",").append(g.name).append(col);
-    if (rate_control) text += ",load_rate_factor [1],load_time [s],kinetic_share [1]";
+    // The load clock's columns only with a rate controller (load_rate_controller.hpp).
+    if (s.load_clock().active) text += ",load_rate_factor [1],load_time [s],kinetic_share [1]";
     if (uniaxial) text += uniaxial->columns();
     text += "\n";
   }
@@ -87,7 +87,7 @@ struct History {
       const auto d = s.mean_displacement(g);
       for (double v : {r[0], r[1], r[2], d[0], d[1], d[2]}) text.append(",").append(fmt(v));
     }
-    if (rate_control) {
+    if (s.load_clock().active) {
       const LoadClock& c = s.load_clock();
       text.append(",").append(fmt(c.rate_at(s.time()))).append(",").append(fmt(c.load_time(s.time())));
       text.append(",").append(fmt(kinetic_share(s)));
@@ -302,9 +302,8 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   }
   std::fflush(stdout);
 
-  LoadRateSettings rate_control = cfg.load_rate;
-  rate_control.enabled = cfg.rate_control != "off";
-  if (rate_control.enabled) s.activate_load_clock();
+  const bool rate_control = cfg.rate_control != "off";
+  if (rate_control) s.activate_load_clock();
   const bool quasi_static = scene_is_quasi_static(cfg);
   // The quasi-static check starts after the loading ramp (while the boundary
   // accelerates, the kinetic share of the first rows is large by design).
@@ -336,7 +335,6 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   };
   History history;
   history.uniaxial = uniaxial.get();
-  history.rate_control = rate_control.enabled;
   history.header(s);
   history.row(s);
   // The last good state is taken at every history row, but encoded (a copy
@@ -409,8 +407,8 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
     if (!r.ok) stop_unstable(r.message);
     const std::size_t step = s.step_count();
     const bool last = step == total_steps;
-    if (rate_control.enabled && step % static_cast<std::size_t>(rate_control.interval) == 0)
-      control_load_rate(rate_control, s);
+    if (rate_control && step % static_cast<std::size_t>(cfg.load_rate.interval) == 0)
+      control_load_rate(cfg.load_rate, s);
     bool stop = false;
     if (cfg.stop_kinetic_energy > 0.0 && s.time() >= cfg.stop_min_time && s.energy().kinetic < cfg.stop_kinetic_energy) {
       stop = true;
