@@ -14,6 +14,9 @@
 // when a broad-phase rebuild finds more pairs than ever before (the buffers
 // then grow once).
 //
+// Sources: solver.cpp (the step and its stages), solver_state.cpp (snapshot
+// records: save_state, load_state, save_output_records).
+//
 // One step, in order (Solver::step):
 //   1. predict       integrator predictor to t+Δt; kinematic groups imposed
 //   2. broad phase   only if the skin is used up (and only around particles

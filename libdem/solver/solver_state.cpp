@@ -1,0 +1,186 @@
+// Solver state as snapshot records: the complete state for checkpoints and
+// restarts (save_state/load_state, byte-exact) and the derived records for
+// post-processing (save_output_records); docs/solver.md, "Snapshot format".
+#include "libdem/core/error.hpp"
+#include "libdem/solver/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace dem {
+void Solver::save_state(Snapshot& s) const {
+  refresh_initial_energy();
+  s.put("step", std::vector<std::int64_t>{static_cast<std::int64_t>(step_)});
+  s.put("time", std::vector<double>{time_, dt_, dt_crit_}); // dt_crit_: the oscillator estimate 2/ω_max
+  s.put_text("integrator", scheme_name(settings_.scheme));
+  s.put("particle_id", p_.particle_id);
+  s.put("phase", p_.phase);
+  s.put("aggregate_id", p_.aggregate_id);
+  s.put("vertex_offsets", p_.offsets);
+  std::vector<double> body(2 * p_.body.size());
+  for (std::size_t k = 0; k < p_.body.size(); ++k) body[2 * k] = p_.body[k].x, body[2 * k + 1] = p_.body[k].y;
+  s.put("body_vertices", std::move(body));
+  s.put("mass", p_.mass);
+  s.put("inertia", p_.inertia);
+  s.put("reference_pose", x0_);
+  for (int k = 0; k < values_; ++k) s.put("derivative_" + std::to_string(k), d_[static_cast<std::size_t>(k)]);
+  s.put("interaction_force", f_int_);
+  std::vector<std::int64_t> keys(keys_.begin(), keys_.end());
+  s.put("pair_keys", std::move(keys));
+  s.put("pair_spring", spring_);
+  s.put("broad_phase_reference", broad_.reference());
+  s.put("energy", std::vector<double>{energy_.kinetic, energy_.kinetic0, energy_.contact_elastic,
+                                      energy_.contact_dissipated, energy_.bond_elastic, energy_.bond_elastic0,
+                                      energy_.bond_dissipated, energy_.gravity_work, energy_.prescribed_work,
+                                      energy_.external_work, power_elastic_, power_dissipated_, power_prescribed_,
+                                      power_external_, energy_supplied0_});
+  // Particle damping (only scenes that have it): its work and last power; its
+  // forces are recomputed by every step before they are used.
+  if (!damp_delta_.empty()) s.put("damping", std::vector<double>{energy_.damping_dissipated, power_damping_});
+  if (clock_.active) s.put("load_clock", std::vector<double>{clock_.t_c, clock_.tau_c, clock_.rate, clock_.slope, clock_.mark});
+  std::string bond_state;
+  if (bonds_) bonds_->save_state(bond_state);
+  s.put_text("bond_model", bonds_ ? std::string(bonds_->name()) : std::string("none"));
+  // "bond_model_state", not "bond_state": that name is the per-bond state
+  // array of the output records (save_output_records).
+  s.put_text("bond_model_state", std::move(bond_state));
+  for (std::size_t g = 0; g < groups_.size(); ++g) // platen friction state (only scenes that have it)
+    if (groups_[g].friction > 0.0) s.put("group_" + std::to_string(g) + "_friction_anchor", groups_[g].friction_anchor);
+  for (std::size_t g = 0; g < groups_.size(); ++g) // hinged platens: φ, φ̇, φ̈
+    if (groups_[g].hinge)
+      s.put("group_" + std::to_string(g) + "_hinge",
+            std::vector<double>{groups_[g].hinge_angle, groups_[g].hinge_rate, groups_[g].hinge_accel});
+}
+
+void Solver::save_output_records(Snapshot& s) const {
+  if (bonds_ && bonds_->size() > 0) {
+    BondExport e;
+    bonds_->export_bonds(e);
+    s.put("bond_master", e.master);
+    s.put("bond_slave", e.slave);
+    s.put("bond_state", e.state);
+    const std::size_t nb = e.master.size();
+    s.put("bond_mode", e.mode.size() == nb ? e.mode : std::vector<std::int32_t>(nb, 0));
+    s.put("bond_mean_kappa", e.mean_kappa.size() == nb ? e.mean_kappa : std::vector<double>(nb, 0.0));
+    if (e.edge.size() == 4 * nb) s.put("bond_edge", e.edge);
+    std::vector<std::int32_t> cls;
+    if (bonds_->bond_classes(cls) && cls.size() == nb) s.put("bond_class", std::move(cls));
+  }
+  // Contacts: the normal force is the total pair force projected on the
+  // contact normal of the current overlap (recomputed here: the step keeps
+  // only the force vector).
+  std::vector<std::int32_t> ci, cj;
+  std::vector<double> fn;
+  const double* x = d_[0].data();
+  OverlapScratch scratch;
+  OverlapGeometry g;
+  for (std::size_t c = 0; c < keys_.size(); ++c) {
+    if (!touching_[c]) continue;
+    const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
+    if (!overlap_geometry(p_.world_vertices(i), p_.world_vertices(j), {x[i], x[n_ + i]}, {x[j], x[n_ + j]}, scratch, g))
+      continue;
+    ci.push_back(static_cast<std::int32_t>(i));
+    cj.push_back(static_cast<std::int32_t>(j));
+    fn.push_back(dot(pair_force_[c], g.normal));
+  }
+  s.put("contact_i", std::move(ci));
+  s.put("contact_j", std::move(cj));
+  s.put("contact_normal_force", std::move(fn));
+}
+
+void Solver::load_state(const Snapshot& s) {
+  const std::string& file = s.file();
+  if (s.text("integrator") != scheme_name(settings_.scheme))
+    throw FileFormatError(file, "snapshot was written by integrator '" + s.text("integrator") + "', the config selects '" +
+                                    scheme_name(settings_.scheme) + "'");
+  if (s.f64("mass", n_) != p_.mass || s.f64("inertia", n_) != p_.inertia)
+    throw FileFormatError(file, "snapshot belongs to another particle mesh (masses differ)");
+  const std::string model = bonds_ ? std::string(bonds_->name()) : std::string("none");
+  if (s.text("bond_model") != model)
+    throw FileFormatError(file, "snapshot has bond model '" + s.text("bond_model") + "', the config selects '" + model + "'");
+  const auto& step = s.i64("step", 1);
+  if (step[0] < 0) throw FileFormatError(file, "snapshot step is negative");
+  const auto& t = s.f64("time", 3);
+  // A snapshot's clock must be consistent with itself (issue 26: a zero step
+  // restarted and "completed" at once, a negative one never ended): Δt > 0,
+  // t ≥ 0, and t the sum of `step` steps of Δt (to round-off). A restart also
+  // checks Δt against the config (checkpoint.cpp).
+  char why[200];
+  if (!(t[1] > 0.0) || !std::isfinite(t[1]) || !(t[0] >= 0.0) || !std::isfinite(t[0])) {
+    std::snprintf(why, sizeof why, "snapshot time or time step is not a valid number (t = %.6g s, dt = %.6g s)", t[0],
+                  t[1]);
+    throw FileFormatError(file, why);
+  }
+  if (std::abs(t[0] - static_cast<double>(step[0]) * t[1]) > 1e-6 * std::max(t[0], t[1])) {
+    std::snprintf(why, sizeof why, "snapshot time %.6g s is not its %lld steps of %.6g s", t[0],
+                  static_cast<long long>(step[0]), t[1]);
+    throw FileFormatError(file, why);
+  }
+  step_ = static_cast<std::size_t>(step[0]);
+  time_ = t[0];
+  dt_ = t[1];
+  dt_crit_ = t[2];
+  x0_ = s.f64("reference_pose", 3 * n_);
+  for (int k = 0; k < values_; ++k)
+    d_[static_cast<std::size_t>(k)] = s.f64("derivative_" + std::to_string(k), 3 * n_);
+  f_int_ = s.f64("interaction_force", 3 * n_);
+  const auto& keys = s.i64("pair_keys");
+  keys_.assign(keys.begin(), keys.end());
+  for (std::size_t c = 0; c < keys_.size(); ++c)
+    if (key_first(keys_[c]) >= key_second(keys_[c]) || key_second(keys_[c]) >= n_ || (c > 0 && keys_[c] <= keys_[c - 1]))
+      throw FileFormatError(file, "snapshot pair list is not a sorted list of particle pairs");
+  spring_ = s.f64("pair_spring", keys_.size());
+  pair_force_.assign(keys_.size(), {});
+  pair_elastic_.assign(keys_.size(), {});
+  pair_point_.assign(keys_.size(), {});
+  pair_line_.assign(keys_.size(), 0.0);
+  touching_.assign(keys_.size(), 0);
+  separator_.assign(keys_.size(), -1);
+  index_pairs();
+  const auto& e = s.f64("energy", 15);
+  energy_.kinetic = e[0], energy_.kinetic0 = e[1], energy_.contact_elastic = e[2], energy_.contact_dissipated = e[3];
+  energy_.bond_elastic = e[4], energy_.bond_elastic0 = e[5], energy_.bond_dissipated = e[6];
+  energy_.gravity_work = e[7], energy_.prescribed_work = e[8], energy_.external_work = e[9];
+  power_elastic_ = e[10], power_dissipated_ = e[11], power_prescribed_ = e[12], power_external_ = e[13];
+  energy_supplied0_ = e[14];
+  // (A snapshot of a run without damping starts the damping's work at 0: a
+  // benchmark may profile such a state with damping on; a restart cannot
+  // meet the case, the config hash pins the damping.)
+  if (!damp_delta_.empty() && s.has("damping")) {
+    const auto& dmp = s.f64("damping", 2);
+    energy_.damping_dissipated = dmp[0], power_damping_ = dmp[1];
+  }
+  if (s.has("load_clock")) { // a run with a rate controller (load_rate_controller.hpp)
+    clock_.active = true;
+    const auto& c = s.f64("load_clock", 5);
+    clock_.t_c = c[0], clock_.tau_c = c[1], clock_.rate = c[2], clock_.slope = c[3], clock_.mark = c[4];
+  }
+  initial_energy_stale_ = false;
+  // Snapshots written before the output records existed named the model state "bond_state".
+  if (bonds_) bonds_->load_state(s.text(s.has("bond_model_state") ? "bond_model_state" : "bond_state"));
+  for (std::size_t g = 0; g < groups_.size(); ++g)
+    if (groups_[g].friction > 0.0)
+      groups_[g].friction_anchor = s.f64("group_" + std::to_string(g) + "_friction_anchor", groups_[g].members.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g)
+    if (groups_[g].hinge) {
+      const std::vector<double> h = s.f64("group_" + std::to_string(g) + "_hinge", 3);
+      groups_[g].hinge_angle = h[0], groups_[g].hinge_rate = h[1], groups_[g].hinge_accel = h[2];
+    }
+  refresh_bond_exclusions();
+  // The skin reference of the candidate list is part of the state: with it
+  // the restarted run rebuilds at exactly the steps the uninterrupted one does.
+  broad_.restore(s.f64("broad_phase_reference"), 3 * n_);
+  // Pairs of bonds that detached in the step before the snapshot are added at
+  // the next broad phase (detach_bonds); the snapshot does not say which those
+  // were, so the ends of all detached bonds are queued: the pairs already in
+  // the list are found again and merged away, so the list is the one the
+  // uninterrupted run has (both are every candidate at the reference positions).
+  if (settings_.contact.stiffness != 0.0)
+    for (std::size_t b = 0; b < bond_intact_.size(); ++b)
+      if (!bond_intact_[b]) detached_ends_.push_back(bond_master_[b]), detached_ends_.push_back(bond_slave_[b]);
+}
+
+} // namespace dem
