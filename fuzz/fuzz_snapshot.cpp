@@ -5,7 +5,7 @@
 // The input is decoded twice: as it is, and with a valid checksum appended,
 // so that the fuzzer gets past the checksum into the record parser.
 #include "libdem/core/error.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 
 #include <cstdint>
 #include <cstdlib>

@@ -23,7 +23,7 @@ for target in "${targets[@]}"; do
   extra=()
   libs=(-lyaml-cpp)
   case "$target" in
-    fuzz_snapshot) extra=(libdem/solver/snapshot.cpp) ;;
+    fuzz_snapshot) extra=(libdem/io/snapshot.cpp) ;;
     fuzz_image) extra=(libmesh/image.cpp libmesh/image_png.cpp -DDEM_HAVE_PNG=1); libs+=(-lpng) ;;
   esac
   "$CXX" "${flags[@]}" "fuzz/$target.cpp" "${core[@]}" "${extra[@]}" "${libs[@]}" -o "$out/$target"

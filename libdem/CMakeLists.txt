@@ -9,27 +9,72 @@ add_custom_target(dem_version_header
   COMMENT "git revision for the tool version"
   VERBATIM)
 
-# dem_core: configuration, errors, outputs, geometry and the particle-mesh file.
-add_library(dem_core STATIC
-  core/config.cpp
-  core/output.cpp
-  core/cli.cpp
-  geometry/polygon.cpp
-  io/vtk_xml.cpp
-  io/particle_mesh.cpp
-)
+# The layers, each its own target with its own file list (docs/architecture.md):
+#   core -> geometry -> io -> solver -> bonds -> scene;  analysis beside, on core.
+# A layer uses only the layers before it; cmake/check_layers.cmake reads every
+# include at configure time and refuses a back edge (also run as a test).
+include(${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+dem_check_layers(${CMAKE_CURRENT_SOURCE_DIR})
+
+# dem_core: configuration schema, errors, atomic outputs, the command line.
+add_library(dem_core STATIC core/config.cpp core/output.cpp core/cli.cpp)
 target_include_directories(dem_core PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(dem_core PUBLIC yaml-cpp PRIVATE dem_warnings)
 add_dependencies(dem_core dem_version_header)
+
+# dem_geometry: 2D vectors and convex polygons.
+add_library(dem_geometry STATIC geometry/polygon.cpp)
+target_include_directories(dem_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dem_geometry PRIVATE dem_warnings)
+
+# dem_io: the files the tools share (particle mesh, VTK XML, snapshots).
+add_library(dem_io STATIC io/vtk_xml.cpp io/particle_mesh.cpp io/snapshot.cpp)
+target_link_libraries(dem_io PUBLIC dem_core dem_geometry PRIVATE dem_warnings)
 
 # dem_analysis: curves, reference softening laws and CSV tables, shared by
 # dem-post, the studies and the benchmarks.
 add_library(dem_analysis STATIC analysis/reference_curves.cpp analysis/curves.cpp analysis/csv_table.cpp)
 target_link_libraries(dem_analysis PUBLIC dem_core PRIVATE dem_warnings)
 
-# dem: the solver (particles, contacts, integrators, the step) and the bond
-# models. Sources are globbed so that adding a file needs no edit here.
-file(GLOB DEM_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/bonds/*.cpp)
-add_library(dem STATIC ${DEM_SOLVER_SOURCES})
-target_link_libraries(dem PUBLIC dem_core Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE dem_warnings)
+# dem_solver: particles, contacts, integrators, damping and the step; bonds
+# enter through the BondModel interface only.
+add_library(dem_solver STATIC
+  solver/bond_model.cpp
+  solver/broad_phase.cpp
+  solver/contact_geometry.cpp
+  solver/contact_law.cpp
+  solver/damping.cpp
+  solver/gear.cpp
+  solver/kinematics.cpp
+  solver/particles.cpp
+  solver/solver.cpp
+  solver/solver_state.cpp
+  solver/verlet.cpp
+)
+target_link_libraries(dem_solver PUBLIC dem_io OpenMP::OpenMP_CXX PRIVATE dem_warnings)
+
+# dem_bonds: the cohesive bond models (interfaces, beams) and their configs.
+add_library(dem_bonds STATIC
+  bonds/beam_bonds.cpp
+  bonds/beam_config.cpp
+  bonds/bond_config.cpp
+  bonds/interface_bonds.cpp
+  bonds/interface_law.cpp
+)
+target_link_libraries(dem_bonds PUBLIC dem_solver PRIVATE dem_warnings)
+
+# dem_scene: a scene from its config, the loadings (uniaxial test, load-rate
+# control), the run loop and its run directory, checkpoints.
+add_library(dem_scene STATIC
+  scene/checkpoint.cpp
+  scene/demo_meshes.cpp
+  scene/load_rate_controller.cpp
+  scene/scene_config.cpp
+  scene/scene_run.cpp
+  scene/uniaxial_test.cpp
+)
+target_link_libraries(dem_scene PUBLIC dem_bonds PRIVATE dem_warnings)
+
+# dem: everything a tool, test or benchmark that runs scenes needs.
+add_library(dem INTERFACE)
+target_link_libraries(dem INTERFACE dem_scene Eigen3::Eigen) # Eigen: for the tests that check against dense linear algebra

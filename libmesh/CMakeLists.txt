@@ -16,7 +16,7 @@ add_library(dem_mesh STATIC
   mesh_config.cpp
 )
 target_include_directories(dem_mesh PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dem_mesh PUBLIC dem_core Eigen3::Eigen PRIVATE CGAL::CGAL Gmsh::Gmsh dem_warnings)
+target_link_libraries(dem_mesh PUBLIC dem_io Eigen3::Eigen PRIVATE CGAL::CGAL Gmsh::Gmsh dem_warnings)
 
 # The artificial microstructure (issue 6, dem-microstructure): CGAL-free sources, globbed.
 file(GLOB DEM_MICROSTRUCTURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/microstructure*.cpp

@@ -23,7 +23,15 @@ function(dem_test_area area)
   catch_discover_tests(test_${area} TEST_PREFIX "${area}:" PROPERTIES LABELS ${area})
 endfunction()
 
-dem_test_area(core dem_core)
+dem_test_area(core dem_io)
+add_test(NAME core:layers COMMAND ${CMAKE_COMMAND} -DLIBDEM_DIR=${PROJECT_SOURCE_DIR}/libdem
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(core:layers PROPERTIES LABELS core)
+# ... and the check can fail: a solver header that includes a scene header.
+add_test(NAME core:layers_refuse_back_edge COMMAND ${CMAKE_COMMAND} -DLIBDEM_DIR=${DEM_TEST_DATA_DIR}/layers_back_edge
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(core:layers_refuse_back_edge PROPERTIES LABELS core
+                     PASS_REGULAR_EXPRESSION "libdem/solver/back_edge.hpp: solver -> scene")
 add_test(NAME core:write_version
          COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
                  -DIN=${PROJECT_SOURCE_DIR}/libdem/core/version.hpp.in -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tmp_write_version
@@ -33,7 +41,7 @@ dem_test_area(analysis dem_analysis)
 
 # Files checked with VTK's own reader (the one ParaView uses).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
-dem_test_area(vtk dem_core ${VTK_LIBRARIES})
+dem_test_area(vtk dem_io ${VTK_LIBRARIES})
 if(TARGET test_vtk)
   vtk_module_autoinit(TARGETS test_vtk MODULES ${VTK_LIBRARIES})
 endif()

@@ -28,7 +28,7 @@ OUT = os.path.join(ROOT, "out", "accuracy")
 
 VERLET = ["integrator.scheme=verlet"]
 GEAR6 = ["integrator.scheme=gear6"]
-# The defaults of libdem/solver/scene_config.hpp (kDefaultScheme, kDefaultDtFraction), spelled out
+# The defaults of libdem/scene/scene_config.hpp (kDefaultScheme, kDefaultDtFraction), spelled out
 # so that the sweep's frozen binary (built before the defaults changed) runs them too.
 DEFAULT = ["integrator.scheme=verlet", "time.dt_fraction=1.4"]
 

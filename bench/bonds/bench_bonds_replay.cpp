@@ -16,9 +16,9 @@
 #include "libdem/bonds/bond_config.hpp"
 #include "libdem/core/config.hpp"
 #include "libdem/core/output.hpp"
-#include "libdem/solver/scene_config.hpp"
-#include "libdem/solver/scene_run.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/scene/scene_config.hpp"
+#include "libdem/scene/scene_run.hpp"
+#include "libdem/io/snapshot.hpp"
 
 #include <omp.h>
 

@@ -23,8 +23,8 @@
 #include "libdem/core/config.hpp"
 #include "libdem/core/output.hpp"
 #include "libdem/bonds/bond_config.hpp"
-#include "libdem/solver/scene_config.hpp"
-#include "libdem/solver/scene_run.hpp"
+#include "libdem/scene/scene_config.hpp"
+#include "libdem/scene/scene_run.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -6,7 +6,7 @@
 //   bench_solver settle    # steps per second of the settling scene (configs/scenes/settle_box.yaml)
 //   bench_solver scaling   # cost per step from 1e3 to 1e5 particles (must be linear)
 //   bench_solver all
-#include "libdem/solver/demo_meshes.hpp"
+#include "libdem/scene/demo_meshes.hpp"
 #include "libdem/solver/solver.hpp"
 
 #include <chrono>

@@ -4,7 +4,7 @@
     kinetic_share.py RUN [RUN ...]
 
 q = KE_f / (E_bond + E_contact) as dem-solve's controller and quasi-static check compute it
-(libdem/solver/load_rate_controller.cpp): the kinetic energy, rotations included, less that of
+(libdem/scene/load_rate_controller.cpp): the kinetic energy, rotations included, less that of
 the mass-weighted best affine fit of the particles' velocities, over the elastic energy stored
 (the history row of the snapshot's step). For runs made without the controller, whose
 history.csv has no kinetic_share column. Prints the largest q before and after the peak stress

@@ -16,9 +16,9 @@
 //   bench_whole CONFIG [THREADS] [key=value ...]
 //   bench_whole bench/accuracy/compression_75x75.yaml 1 uniaxial.strain_rate=0.05 uniaxial.stop_strain=-2.85e-3
 #include "libdem/core/config.hpp"
-#include "libdem/solver/scene_config.hpp"
-#include "libdem/solver/scene_run.hpp"
-#include "libdem/solver/uniaxial_test.hpp"
+#include "libdem/scene/scene_config.hpp"
+#include "libdem/scene/scene_run.hpp"
+#include "libdem/scene/uniaxial_test.hpp"
 
 #include <chrono>
 #include <cmath>

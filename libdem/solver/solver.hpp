@@ -38,7 +38,7 @@
 #include "libdem/solver/kinematics.hpp"
 #include "libdem/solver/load_clock.hpp"
 #include "libdem/solver/particles.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 
 #include <array>
 #include <cstdint>

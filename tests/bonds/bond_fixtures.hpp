@@ -4,7 +4,7 @@
 #include "libdem/bonds/interface_bonds.hpp"
 #include "libdem/geometry/polygon.hpp"
 #include "libdem/io/particle_mesh.hpp"
-#include "libdem/solver/demo_meshes.hpp"
+#include "libdem/scene/demo_meshes.hpp"
 
 #include <vector>
 

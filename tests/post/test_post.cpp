@@ -7,7 +7,7 @@
 #include "libdem/core/config.hpp"
 #include "libdem/core/error.hpp"
 #include "libdem/core/output.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 #include "tools/dem-post/post_config.hpp"
 #include "tools/dem-post/post_run.hpp"
 #include "tools/dem-post/run_data.hpp"

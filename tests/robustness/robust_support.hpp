@@ -2,10 +2,10 @@
 // Small helpers of the robustness tests: a settling scene (real contacts,
 // friction springs, gravity) and resealing a snapshot whose bytes a test
 // edited (so that the edit reaches the parser behind the checksum).
-#include "libdem/solver/demo_meshes.hpp"
+#include "libdem/scene/demo_meshes.hpp"
 #include "libdem/solver/kinematics.hpp"
 #include "libdem/solver/particles.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 #include "libdem/solver/solver.hpp"
 
 #include <cstdint>

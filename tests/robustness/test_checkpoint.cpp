@@ -1,9 +1,9 @@
-// Checkpoint container (libdem/solver/checkpoint.hpp): a run continued from a
+// Checkpoint container (libdem/scene/checkpoint.hpp): a run continued from a
 // checkpoint is the uninterrupted run, byte for byte; hostile checkpoints are
 // refused with FileFormatError before the solver is touched where possible;
 // the signal handler only sets a flag.
 #include "libdem/core/error.hpp"
-#include "libdem/solver/checkpoint.hpp"
+#include "libdem/scene/checkpoint.hpp"
 #include "robust_support.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,7 +2,7 @@
 // oscillator, with its work booked in the energy ledger; the load clock
 // (load_clock.hpp) against the time-warped history it promises; the rate
 // controller's law and its measured quantity (load_rate_controller.hpp).
-#include "libdem/solver/load_rate_controller.hpp"
+#include "libdem/scene/load_rate_controller.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>

@@ -3,8 +3,8 @@
 // written.
 #include "libdem/core/output.hpp"
 #include "libdem/io/vtk_xml.hpp"
-#include "libdem/solver/scene_run.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/scene/scene_run.hpp"
+#include "libdem/io/snapshot.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,6 +1,6 @@
 // Dynamics of the whole step: collisions, conservation laws, friction,
 // settling, prescribed motion, bonds, determinism and restart.
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>

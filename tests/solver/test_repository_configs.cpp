@@ -4,7 +4,7 @@
 // configs/tests/ (and their paper variants), the default job, the example
 // scenes and the benchmark scenes. The mesh files are not read (they are
 // made by dem-mesh); the settings the tests rely on are spot-checked.
-#include "libdem/solver/scene_config.hpp"
+#include "libdem/scene/scene_config.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // The snapshot format: byte-exact round trip; truncated, corrupted and
 // hostile files are rejected with a clear error, never a crash.
 #include "libdem/core/error.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>

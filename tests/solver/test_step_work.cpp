@@ -4,7 +4,7 @@
 // rebuilt only when the skin is used up, no contact detection among intact
 // bonded particles; and the parallel gather gives the same bits on 1 and 2
 // threads with contacts and breaking bonds.
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch.hpp>

@@ -3,7 +3,7 @@
 // spring between centres of mass that breaks at a given stretch) and small
 // hand-built scenes.
 #include "libdem/solver/bond_model.hpp"
-#include "libdem/solver/demo_meshes.hpp"
+#include "libdem/scene/demo_meshes.hpp"
 #include "libdem/solver/solver.hpp"
 
 #include <cmath>

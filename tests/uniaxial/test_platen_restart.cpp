@@ -6,7 +6,7 @@
 #include "libdem/analysis/csv_table.hpp"
 #include "libdem/core/output.hpp"
 #include "libdem/io/particle_mesh.hpp"
-#include "libdem/solver/demo_meshes.hpp"
+#include "libdem/scene/demo_meshes.hpp"
 #include "libdem/solver/kinematics.hpp"
 
 #include <catch2/catch.hpp>

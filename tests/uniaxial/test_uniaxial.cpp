@@ -8,8 +8,8 @@
 #include "libdem/analysis/csv_table.hpp"
 #include "libdem/core/output.hpp"
 #include "libdem/io/particle_mesh.hpp"
-#include "libdem/solver/demo_meshes.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/scene/demo_meshes.hpp"
+#include "libdem/io/snapshot.hpp"
 
 #include <catch2/catch.hpp>
 

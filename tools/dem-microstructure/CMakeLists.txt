@@ -3,7 +3,7 @@ if(NOT TARGET dem_mesh)
   return()
 endif()
 add_executable(dem-microstructure main.cpp)
-target_link_libraries(dem-microstructure PRIVATE dem_mesh dem_core dem_warnings)
+target_link_libraries(dem-microstructure PRIVATE dem_mesh dem_io dem_warnings)
 
 # Smoke tests: the paper's 75 × 75 cm² mesh from dem-mesh (fixture), then every
 # example config in configs/micro/ on it, outputs under smoke/dem-microstructure.

@@ -3,7 +3,7 @@
 #include "libdem/bonds/interface_class.hpp"
 #include "libdem/core/error.hpp"
 #include "libdem/core/output.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 
 #include <algorithm>
 #include <cmath>

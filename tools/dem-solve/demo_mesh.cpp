@@ -7,7 +7,7 @@
 #include "libdem/core/cli.hpp"
 #include "libdem/core/config.hpp"
 #include "libdem/core/output.hpp"
-#include "libdem/solver/demo_meshes.hpp"
+#include "libdem/scene/demo_meshes.hpp"
 
 #include <cstdio>
 

@@ -11,8 +11,8 @@
 // 3. cross-check it, 4. run the scene into its run directory. With --restart
 // RUN_DIR, 2–3 use the run's own config.yaml and 4 continues from its checkpoint.
 #include "libdem/core/cli.hpp"
-#include "libdem/solver/scene_config.hpp"
-#include "libdem/solver/scene_run.hpp"
+#include "libdem/scene/scene_config.hpp"
+#include "libdem/scene/scene_run.hpp"
 
 int main(int argc, char** argv) {
   return dem::run_tool("dem-solve", [&] {

@@ -1,4 +1,4 @@
-#include "libdem/solver/load_rate_controller.hpp"
+#include "libdem/scene/load_rate_controller.hpp"
 
 #include <algorithm>
 #include <cmath>

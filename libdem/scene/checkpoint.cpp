@@ -1,4 +1,4 @@
-#include "libdem/solver/checkpoint.hpp"
+#include "libdem/scene/checkpoint.hpp"
 
 #include "libdem/core/error.hpp"
 #include "libdem/core/output.hpp"

@@ -4,8 +4,8 @@
 #include "libdem/bonds/bond_config.hpp"
 #include "libdem/core/config.hpp"
 #include "libdem/solver/kinematics.hpp"
-#include "libdem/solver/load_rate_controller.hpp"
-#include "libdem/solver/uniaxial_test.hpp"
+#include "libdem/scene/load_rate_controller.hpp"
+#include "libdem/scene/uniaxial_test.hpp"
 
 #include <string>
 #include <vector>

@@ -18,7 +18,7 @@
 // Signals: SIGINT and SIGTERM only set a flag (async-signal-safe); the run
 // loop polls it at the next step boundary, writes a checkpoint and exits with
 // ExitCode::interrupted.
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 #include "libdem/solver/solver.hpp"
 
 #include <string>

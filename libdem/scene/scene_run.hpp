@@ -2,7 +2,7 @@
 // The body of dem-solve: from a loaded scene config to a finished run
 // directory (docs/solver.md, "Run directory").
 #include "libdem/core/config.hpp"
-#include "libdem/solver/scene_config.hpp"
+#include "libdem/scene/scene_config.hpp"
 #include "libdem/solver/solver.hpp"
 
 #include <memory>

@@ -1,4 +1,4 @@
-#include "libdem/solver/demo_meshes.hpp"
+#include "libdem/scene/demo_meshes.hpp"
 
 #include "libdem/geometry/polygon.hpp"
 

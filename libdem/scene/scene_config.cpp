@@ -1,4 +1,4 @@
-#include "libdem/solver/scene_config.hpp"
+#include "libdem/scene/scene_config.hpp"
 
 namespace dem {
 

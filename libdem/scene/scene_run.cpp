@@ -1,11 +1,11 @@
-#include "libdem/solver/scene_run.hpp"
+#include "libdem/scene/scene_run.hpp"
 
 #include "libdem/core/cli.hpp"
 #include "libdem/core/cpu_features.hpp"
 #include "libdem/core/error.hpp"
 #include "libdem/core/output.hpp"
-#include "libdem/solver/checkpoint.hpp"
-#include "libdem/solver/load_rate_controller.hpp"
+#include "libdem/scene/checkpoint.hpp"
+#include "libdem/scene/load_rate_controller.hpp"
 
 #include <algorithm>
 #include <cstdlib>

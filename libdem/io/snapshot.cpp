@@ -1,4 +1,4 @@
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 
 #include "libdem/core/error.hpp"
 

@@ -1,4 +1,4 @@
-#include "libdem/solver/uniaxial_test.hpp"
+#include "libdem/scene/uniaxial_test.hpp"
 
 #include "libdem/core/error.hpp"
 #include "libdem/solver/solver.hpp"

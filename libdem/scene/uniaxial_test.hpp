@@ -45,7 +45,7 @@
 // checkpoint (save_state/load_state), so a restarted run continues exactly.
 #include "libdem/core/config.hpp"
 #include "libdem/solver/kinematics.hpp"
-#include "libdem/solver/snapshot.hpp"
+#include "libdem/io/snapshot.hpp"
 
 #include <span>
 #include <string>
