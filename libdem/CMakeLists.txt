@@ -58,8 +58,13 @@ add_library(dem_bonds STATIC
   bonds/beam_bonds.cpp
   bonds/beam_config.cpp
   bonds/bond_config.cpp
-  bonds/interface_bonds.cpp
   bonds/interface_law.cpp
+  bonds/interface_observers.cpp
+  bonds/interface_setup.cpp
+  bonds/interface_state.cpp
+  bonds/interface_topology.cpp
+  bonds/interface_update.cpp
+  bonds/interface_yielding.cpp
 )
 target_link_libraries(dem_bonds PUBLIC dem_solver PRIVATE dem_warnings)
 

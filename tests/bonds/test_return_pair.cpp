@@ -1,4 +1,4 @@
-// The two-lane return mapping (return_map_pair, interface_law.hpp) against
+// The two-lane return mapping (return_map_pair, detail/return_map_lanes.hpp) against
 // the one-point return_map it stands in for: on random trial states of every
 // mode (elastic, tension, shear, corner, compression-shear, κ0 near and at 1)
 // each lane it answers must carry return_map's bits (σ, κ, the shares of Δκ,
@@ -9,6 +9,7 @@
 // is checked against advance_point in test_interface_bond.cpp ("the compact
 // yielded path follows advance_point at every point").
 #include "bond_fixtures.hpp"
+#include "libdem/bonds/detail/return_map_lanes.hpp"
 
 #include <catch2/catch.hpp>
 
