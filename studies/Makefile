@@ -18,6 +18,8 @@
 #   BIN      folder of the four tools (default: <repo>/build/studies/bin)
 #   RUN      prefix of every tool run (a batch scheduler's launcher), empty by default
 #   PYTHON   interpreter with matplotlib (default /usr/bin/python3)
+# The report's curves and measures come from the analysis package python/dem2d
+# (docs/python.md); a change there reruns the reports, not the runs.
 
 STUDIES_DIR := $(patsubst %/,%,$(dir $(abspath $(lastword $(MAKEFILE_LIST)))))
 ROOT        := $(abspath $(STUDIES_DIR)/..)
@@ -30,6 +32,7 @@ BIN         ?= $(ROOT)/build/studies/bin
 RUN         ?=
 PYTHON      ?= /usr/bin/python3
 SCRIPTS     := $(STUDIES_DIR)/scripts
+PACKAGE     := $(wildcard $(ROOT)/python/dem2d/*.py)
 DESCRIPTIONS := $(foreach s,$(STUDIES),$(STUDIES_DIR)/descriptions/$(s).yaml)
 
 ifeq ($(filter quick full,$(VARIANT)),)

@@ -10,12 +10,15 @@ limit depends on the window (docs/performance.md).
 
 Writes bench/accuracy/stability_limit.csv.
 """
-import csv, os, subprocess, sys
+import argparse
+import csv
+import os
+import subprocess
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
-BUILD = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "release")
-STEPS = int(sys.argv[2]) if len(sys.argv) > 2 else 3000
+BUILD = os.path.join(ROOT, "build", "release")  # main() sets both from the command line
+STEPS = 3000
 SCENES = {"tension_40x40": os.path.join(HERE, "tension_40x40.yaml"),
           "compression_75x75": os.path.join(HERE, "compression_75x75.yaml")}
 OUT = os.path.join(ROOT, "out", "accuracy", "limit")
@@ -50,6 +53,12 @@ def stable(cfg, scheme, fraction):
 
 
 def main():
+    global BUILD, STEPS
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("build", nargs="?", default=BUILD, help="build folder holding bin/dem-solve (default build/release)")
+    ap.add_argument("steps", nargs="?", type=int, default=STEPS, help="steps each trial runs (default 3000)")
+    a = ap.parse_args()
+    BUILD, STEPS = a.build, a.steps
     os.makedirs(OUT, exist_ok=True)
     rows = []
     for scene, cfg in SCENES.items():

@@ -20,7 +20,20 @@ either scene), bench/accuracy/work_precision.png from the CSVs present. Runs who
 exists and whose row is in the scene's CSV are not run again (WP_RERUN=1: run all again;
 WP_ONLY=name1,name2: run only those, keep the other rows).
 """
-import csv, math, os, resource, subprocess, sys, time
+import argparse
+import csv
+import os
+import resource
+import subprocess
+import sys
+import time
+
+_REPO_PYTHON = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
+if os.path.isdir(os.path.join(_REPO_PYTHON, "dem2d")):
+    sys.path.insert(0, _REPO_PYTHON)  # the source tree's package; else the installed one
+from dem2d.history import read_history  # noqa: E402
+from dem2d.measures import compression_positive, ledger_error_of_final_work, parabolic_peak  # noqa: E402
+from dem2d.measures import relative_l2_trapezoid  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HERE = os.path.join(ROOT, "bench", "accuracy")
@@ -99,67 +112,15 @@ def run_dir_of(scene, name):
     return os.path.join(OUT, scene, name.replace(" ", "_").replace("=", "").replace("/", ""))
 
 
-def read_history(run_dir):
+def read_run_history(run_dir):
+    """history.csv of a run directory with compression turned positive (shortening, pressure), or
+    None if the run wrote none."""
     hist = os.path.join(run_dir, "history.csv")
     if not os.path.exists(hist):
         return None
-    rows = [l for l in open(hist) if not l.startswith("#")]
-    data = list(csv.DictReader(rows))
-    h = {k: [float(r[k]) for r in data] for k in ("strain [1]", "stress [Pa]", "energy_error [J/m]",
-                                                    "prescribed_work [J/m]", "kinetic [J/m]", "bonds_broken [1]",
-                                                    "contacts [1]", "step [1]", "time [s]")}
-    # Compression is reported with positive strain and stress (shortening, pressure).
-    sign = -1.0 if h["strain [1]"][-1] < 0 else 1.0
-    h["strain [1]"] = [sign * v for v in h["strain [1]"]]
-    h["stress [Pa]"] = [sign * v for v in h["stress [Pa]"]]
+    h = read_history(hist)
+    h["strain"], h["stress"] = compression_positive(h["strain"], h["stress"])
     return h
-
-
-def peak_of(strain, stress):
-    """Peak by a parabola through the largest sample and its two neighbours (in the row index,
-    which is uniform in time and so in strain)."""
-    k = max(range(len(stress)), key=lambda i: stress[i])
-    if 0 < k < len(stress) - 1:
-        y0, y1, y2 = stress[k - 1], stress[k], stress[k + 1]
-        den = y0 - 2.0 * y1 + y2
-        if den < 0.0:
-            t = 0.5 * (y0 - y2) / den  # vertex offset in rows, within (-1, 1)
-            peak = y1 - 0.25 * (y0 - y2) * t
-            x = strain[k] + t * (strain[k + 1] - strain[k - 1]) * 0.5
-            return peak, x
-    return stress[k], strain[k]
-
-
-def interp(xs, ys, x):
-    # xs increasing (strain grows monotonically under a prescribed strain rate)
-    lo, hi = 0, len(xs) - 1
-    if x <= xs[0]:
-        return ys[0]
-    if x >= xs[-1]:
-        return ys[-1]
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if xs[mid] <= x:
-            lo = mid
-        else:
-            hi = mid
-    t = (x - xs[lo]) / (xs[hi] - xs[lo]) if xs[hi] > xs[lo] else 0.0
-    return ys[lo] + t * (ys[hi] - ys[lo])
-
-
-def relative_l2(ref_x, ref_y, x, y, x_from, x_to):
-    # Trapezoidal L2 of the difference on the reference's points in [x_from, x_to], relative to
-    # the reference's norm on the same range.
-    num = den = 0.0
-    for k in range(1, len(ref_x)):
-        if ref_x[k - 1] < x_from or ref_x[k] > x_to:
-            continue
-        h = ref_x[k] - ref_x[k - 1]
-        d0 = interp(x, y, ref_x[k - 1]) - ref_y[k - 1]
-        d1 = interp(x, y, ref_x[k]) - ref_y[k]
-        num += 0.5 * h * (d0 * d0 + d1 * d1)
-        den += 0.5 * h * (ref_y[k - 1] ** 2 + ref_y[k] ** 2)
-    return math.sqrt(num / den) if den > 0 else float("nan")
 
 
 def solve(build, scene, name, overrides):
@@ -200,25 +161,24 @@ def solve(build, scene, name, overrides):
 
 
 def errors(row, h, ref):
-    strain, stress = h["strain [1]"], h["stress [Pa]"]
-    peak, x_peak = peak_of(strain, stress)
+    strain, stress = h["strain"], h["stress"]
+    peak, x_peak = parabolic_peak(strain, stress)
     row["peak_stress_Pa"] = peak
     row["strain_at_peak"] = x_peak
-    work = max(abs(h["prescribed_work [J/m]"][-1]), 1e-30)
-    row["energy_balance"] = max(abs(v) for v in h["energy_error [J/m]"]) / work
-    row["kinetic_max_J_per_m"] = max(h["kinetic [J/m]"])
-    row["kinetic_end_J_per_m"] = h["kinetic [J/m]"][-1]
-    row["broken_end"] = int(h["bonds_broken [1]"][-1])
-    row["contacts_end"] = int(h["contacts [1]"][-1])
+    row["energy_balance"] = ledger_error_of_final_work(h)
+    row["kinetic_max_J_per_m"] = max(h["kinetic"])
+    row["kinetic_end_J_per_m"] = h["kinetic"][-1]
+    row["broken_end"] = int(h["bonds_broken"][-1])
+    row["contacts_end"] = int(h["contacts"][-1])
     row["strain_end"] = strain[-1]
     if ref is None:
         return
-    rpeak, rx = peak_of(ref["strain [1]"], ref["stress [Pa]"])
+    rpeak, rx = parabolic_peak(ref["strain"], ref["stress"])
     row["err_peak_stress"] = abs(peak / rpeak - 1.0)
     row["err_strain_at_peak"] = abs(x_peak / rx - 1.0)
-    x_to = min(strain[-1], ref["strain [1]"][-1])
-    row["err_curve_l2"] = relative_l2(ref["strain [1]"], ref["stress [Pa]"], strain, stress, 0.0, x_to)
-    row["err_post_peak_l2"] = relative_l2(ref["strain [1]"], ref["stress [Pa]"], strain, stress, rx, x_to)
+    x_to = min(strain[-1], ref["strain"][-1])
+    row["err_curve_l2"] = relative_l2_trapezoid(ref["strain"], ref["stress"], strain, stress, 0.0, x_to)
+    row["err_post_peak_l2"] = relative_l2_trapezoid(ref["strain"], ref["stress"], strain, stress, rx, x_to)
 
 
 def write_csv(scene, rows):
@@ -252,7 +212,7 @@ def sweep(scene, build):
             continue
         else:
             row = solve(build, scene, name, ov)
-        h = read_history(run_dir) if row["status"] == "ok" else None
+        h = read_run_history(run_dir) if row["status"] == "ok" else None
         if h is not None:
             errors(row, h, ref)
         if ref is None:
@@ -264,9 +224,8 @@ def sweep(scene, build):
 
 
 def figure():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from dem2d.figures import pyplot
+    plt = pyplot()
     scenes = [s for s in SCENES if os.path.exists(csv_path(s))]
     fig, ax = plt.subplots(len(scenes), 2, figsize=(11, 4.2 * len(scenes)), squeeze=False)
     for row_ax, scene in zip(ax, scenes):
@@ -302,12 +261,15 @@ def figure():
 
 
 def main():
-    what = sys.argv[1] if len(sys.argv) > 1 else "figure"
-    build = sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "build", "release")
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("what", nargs="?", default="figure", choices=sorted(SCENES) + ["figure"],
+                    help="the sweep of one scene (then the figure), or the figure from the CSVs")
+    ap.add_argument("build", nargs="?", default=os.path.join(ROOT, "build", "release"),
+                    help="build folder holding bin/dem-solve (default build/release)")
+    a = ap.parse_args()
+    what, build = a.what, a.build
     if what in SCENES:
         sweep(what, build)
-    elif what != "figure":
-        sys.exit("usage: work_precision.py tension|compression|figure [BUILD_DIR]")
     try:
         figure()
     except ImportError:

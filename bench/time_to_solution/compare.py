@@ -32,50 +32,27 @@ import math
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "studies", "scripts"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "studies", "uniaxial"))
-from history import interpolate, monotone, read_history  # noqa: E402
-from analyse import snapshot  # noqa: E402
+_REPO_PYTHON = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
+if os.path.isdir(os.path.join(_REPO_PYTHON, "dem2d")):
+    sys.path.insert(0, _REPO_PYTHON)  # the source tree's package; else the installed one
+from dem2d.cracks import detached_bonds  # noqa: E402
+from dem2d.curves import interpolate, monotone_in_x  # noqa: E402
+from dem2d.ensemble import mean_curve as ensemble_mean_curve  # noqa: E402
+from dem2d.history import read_history  # noqa: E402
+from dem2d.measures import compression_positive, peak_index, relative_l2_on_points, softening_ratio  # noqa: E402
+from dem2d.snapshot import read_snapshot  # noqa: E402
 
 
 def curve(run):
+    """(history, strain, stress) of a run directory, compression taken positive."""
     h = read_history(os.path.join(run, "history.csv"))
-    sign = -1.0 if min(h["strain"]) < -abs(max(h["strain"])) else 1.0
-    eps = [sign * e for e in h["strain"]]
-    sig = [sign * s for s in h["stress"]]
+    eps, sig = compression_positive(h["strain"], h["stress"])
     return h, eps, sig
 
 
-def peak_index(sig):
-    return max(range(len(sig)), key=lambda k: sig[k])
-
-
-def rel_l2(xr, yr, x, y, lo, hi):
-    xs, ys = monotone(x, y)
-    q = [(a, b) for a, b in zip(xr, yr) if lo <= a <= hi]
-    if len(q) < 2:
-        return float("nan")
-    yi = interpolate(xs, ys, [a for a, _ in q])
-    pairs = [(b, c) for (_, b), c in zip(q, yi) if not math.isnan(c)]
-    num = sum((c - b) ** 2 for b, c in pairs)
-    den = sum(b * b for b, _ in pairs)
-    return math.sqrt(num / den) if den > 0 else float("nan")
-
-
-def softening(eps, sig, ip):
-    """(ε where σ first falls below 0.8 σ_peak after the peak − ε_peak) / ε_peak, NaN if it never does."""
-    k = next((k for k in range(ip, len(sig)) if sig[k] < 0.8 * sig[ip]), None)
-    return (eps[k] - eps[ip]) / eps[ip] if k is not None else float("nan")
-
-
 def broken(run):
-    s = snapshot(os.path.join(run, "final.dsnap"))
-    states = s["bond_state"]
-    cls = s.get("bond_class", [1] * len(states))
-    ids = {b for b, st in enumerate(states) if st == 2}
-    census = [sum(1 for b in ids if cls[b] == c) for c in (0, 1, 2)]
-    return ids, census
+    """(detached bond indices, their count per class a/m/i) of the run's final state."""
+    return detached_bonds(read_snapshot(os.path.join(run, "final.dsnap"), verify_checksum=False))
 
 
 def dw_curve(h, sig_peak):
@@ -91,14 +68,14 @@ def compare(ref, run, tension):
     out = {
         "peak_rel_error": (s[i] - sr[ir]) / sr[ir],
         "strain_at_peak_rel": (e[i] - er[ir]) / er[ir],
-        "curve_rel_l2": rel_l2(er, sr, e, s, 0.0, end),
-        "pre_peak_rel_l2": rel_l2(er, sr, e, s, 0.0, min(er[ir], end)),
-        "post_peak_rel_l2": rel_l2(er, sr, e, s, er[ir], end),
+        "curve_rel_l2": relative_l2_on_points(er, sr, e, s, 0.0, end),
+        "pre_peak_rel_l2": relative_l2_on_points(er, sr, e, s, 0.0, min(er[ir], end)),
+        "post_peak_rel_l2": relative_l2_on_points(er, sr, e, s, er[ir], end),
     }
-    dr = interpolate(*monotone(er, hr["bond_dissipated"]), [end])[0]
-    d = interpolate(*monotone(e, h["bond_dissipated"]), [end])[0]
+    dr = interpolate(*monotone_in_x(er, hr["bond_dissipated"]), [end])[0]
+    d = interpolate(*monotone_in_x(e, h["bond_dissipated"]), [end])[0]
     out["dissipated_rel"] = (d - dr) / dr if dr else float("nan")
-    out["softening_08"], out["softening_08_ref"] = softening(e, s, i), softening(er, sr, ir)
+    out["softening_08"], out["softening_08_ref"] = softening_ratio(e, s, i), softening_ratio(er, sr, ir)
     b, census = broken(run)
     br, census_r = broken(ref)
     for name, c, cr in zip("ami", census, census_r):
@@ -109,7 +86,7 @@ def compare(ref, run, tension):
         peak_ref = hr["stress"][peak_index(hr["stress"])]
         xr, yr = dw_curve(hr, peak_ref)
         x, y = dw_curve(h, peak_ref)
-        xs, ys = monotone(x, y)
+        xs, ys = monotone_in_x(x, y)
         hi = min(max(xr), max(x))
         diffs = [abs(c - b) for a, b, c in zip(xr, yr, interpolate(xs, ys, xr)) if a <= hi and not math.isnan(c)]
         out["dw_max_diff"] = max(diffs) if diffs else float("nan")
@@ -119,10 +96,7 @@ def compare(ref, run, tension):
 def mean_curve(study_runs):
     """⟨sim*i⟩ of the run folders (each holding run/history.csv) on 200 common strains."""
     curves = [curve(os.path.join(d, "run"))[1:] for d in study_runs]
-    emax = min(max(e) for e, _ in curves)
-    grid = [emax * i / 200 for i in range(201)]
-    vals = [interpolate(*monotone(e, s), grid) for e, s in curves]
-    mean = [sum(v[k] for v in vals) / len(vals) for k in range(len(grid))]
+    grid, mean, _, _ = ensemble_mean_curve(curves, 200)
     peaks = [max(s) for _, s in curves]
     return grid, mean, peaks
 
@@ -131,27 +105,35 @@ def compare_ensembles(ref_dir, dir_):
     def done(d, n):  # a finished run (a running one has a history but no final state)
         return os.path.isfile(os.path.join(d, n, "run", "final.dsnap"))
     names = sorted(n for n in os.listdir(ref_dir) if done(ref_dir, n) and done(dir_, n))
+    if not names:
+        sys.exit("compare.py --ensemble: no finished run of the same name in %s and %s" % (ref_dir, dir_))
     gr, mr, pr = mean_curve([os.path.join(ref_dir, n) for n in names])
     g, m, p = mean_curve([os.path.join(dir_, n) for n in names])
     ir, i = peak_index(mr), peak_index(m)
     out = {"seeds": " ".join(names), "mean_curve_peak_rel": (m[i] - mr[ir]) / mr[ir],
            "mean_curve_strain_at_peak_rel": (g[i] - gr[ir]) / gr[ir],
-           "mean_curve_rel_l2": rel_l2(gr, mr, g, m, 0.0, min(gr[-1], g[-1])),
+           "mean_curve_rel_l2": relative_l2_on_points(gr, mr, g, m, 0.0, min(gr[-1], g[-1])),
            "mean_of_peaks_rel": (sum(p) / len(p) - sum(pr) / len(pr)) / (sum(pr) / len(pr)),
            "reference_mean_curve_peak_MPa": mr[ir] / 1e6, "mean_curve_peak_MPa": m[i] / 1e6}
     print("  ".join("%s %s" % (k, ("%.4g" % v) if isinstance(v, float) else v) for k, v in out.items()))
 
 
 def main():
-    if len(sys.argv) == 4 and sys.argv[1] == "--ensemble":
-        compare_ensembles(sys.argv[2], sys.argv[3])
-        return
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("reference")
-    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--ensemble", nargs=2, metavar=("REFERENCE_STUDY", "STUDY"),
+                    help="compare the mean curves of two runs/ folders instead")
+    ap.add_argument("reference", nargs="?")
+    ap.add_argument("runs", nargs="*")
     ap.add_argument("--tension", action="store_true", help="also the σ–Δw difference after the peak")
     ap.add_argument("--csv", action="store_true", help="one CSV line per run (name, then the measures)")
     a = ap.parse_args()
+    if a.ensemble:
+        if a.reference or a.runs:
+            ap.error("--ensemble takes two folders and no runs")
+        compare_ensembles(*a.ensemble)
+        return
+    if not a.reference or not a.runs:
+        ap.error("a reference run and at least one run are needed")
     for run in a.runs:
         m = compare(a.reference, run, a.tension)
         if a.csv:

@@ -24,36 +24,19 @@ import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "studies", "scripts"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "studies", "uniaxial"))
-from analyse import snapshot  # noqa: E402
-from history import read_history  # noqa: E402
-
-
-def fluctuating_share(snap, stored):
-    n = len(snap["mass"])
-    m = np.array(snap["mass"])
-    x = np.array(snap["derivative_0"])
-    v = np.array(snap["derivative_1"])
-    pos = np.stack([x[:n], x[n:2 * n]], 1)
-    vel = np.stack([v[:n], v[n:2 * n]], 1)
-    mt = m.sum()
-    centre = (m[:, None] * pos).sum(0) / mt
-    mean_v = (m[:, None] * vel).sum(0) / mt
-    d, u = pos - centre, vel - mean_v
-    a = (m[:, None, None] * d[:, :, None] * d[:, None, :]).sum(0)
-    b = (m[:, None, None] * u[:, :, None] * d[:, None, :]).sum(0)
-    g = b @ np.linalg.inv(a)
-    ke = 0.5 * (m * (vel ** 2).sum(1)).sum() + 0.5 * (np.array(snap["inertia"]) * v[2 * n:] ** 2).sum()
-    affine = 0.5 * mt * (mean_v ** 2).sum() + 0.5 * np.trace(g @ b.T)
-    return (ke - affine) / stored
+_REPO_PYTHON = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
+if os.path.isdir(os.path.join(_REPO_PYTHON, "dem2d")):
+    sys.path.insert(0, _REPO_PYTHON)  # the source tree's package; else the installed one
+from dem2d.history import read_history  # noqa: E402
+from dem2d.kinetic import fluctuating_kinetic_share  # noqa: E402
+from dem2d.measures import peak_index  # noqa: E402
+from dem2d.snapshot import read_snapshot  # noqa: E402
 
 
 def report(run):
     h = read_history(os.path.join(run, "history.csv"))
     row_of = {int(s): k for k, s in enumerate(h["step"])}
-    peak_step = h["step"][int(np.argmax(np.abs(h["stress"])))]
+    peak_step = h["step"][peak_index([abs(s) for s in h["stress"]])]
     pre, post = [], []
     for f in sorted(glob.glob(os.path.join(run, "snapshots", "step_*.dsnap"))):
         step = int(os.path.basename(f)[5:15])
@@ -63,7 +46,7 @@ def report(run):
         stored = h["bond_elastic"][k] + h["contact_elastic"][k]
         if stored <= 0:
             continue
-        q = fluctuating_share(snapshot(f), stored)
+        q = fluctuating_kinetic_share(read_snapshot(f, verify_checksum=False), stored)
         (pre if step <= peak_step else post).append((q, step, abs(h["strain"][k])))
     line = "%s: %d snapshots" % (run, len(pre) + len(post))
     if pre:

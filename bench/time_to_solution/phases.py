@@ -16,23 +16,28 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "studies", "scripts"))
-from history import read_history  # noqa: E402
+_REPO_PYTHON = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
+if os.path.isdir(os.path.join(_REPO_PYTHON, "dem2d")):
+    sys.path.insert(0, _REPO_PYTHON)  # the source tree's package; else the installed one
+from dem2d.history import read_history  # noqa: E402
+from dem2d.measures import compression_positive, first_index_below, initial_slope_index, peak_index  # noqa: E402
 
 STAGES = ["predict", "broad", "narrow", "bonds", "boundary", "correct", "energy"]
 
 
 def phase_bounds(h):
     """Row indices where each phase ends (inclusive), in order."""
-    sign = -1.0 if min(h["strain"]) < -abs(max(h["strain"])) else 1.0
-    eps = [sign * e for e in h["strain"]]
-    sig = [sign * s for s in h["stress"]]
-    ip = max(range(len(sig)), key=lambda k: sig[k])
+    eps, sig = compression_positive(h["strain"], h["stress"])
+    ip = peak_index(sig)
     peak = sig[ip]
-    i10 = next(k for k in range(len(sig)) if sig[k] >= 0.1 * peak and eps[k] > 0)
+    i10 = initial_slope_index(eps, sig, 0.1)
+    if i10 is None:
+        raise ValueError("the stress never reaches 10 % of its peak at a positive strain")
     e0 = sig[i10] / eps[i10]
     ie = next((k for k in range(i10, ip + 1) if sig[k] < 0.95 * e0 * eps[k]), ip)
-    idrop = next((k for k in range(ip, len(sig)) if sig[k] < 0.5 * peak), len(sig) - 1)
+    idrop = first_index_below(sig, ip, 0.5 * peak)
+    if idrop is None:
+        idrop = len(sig) - 1
     return eps, [("elastic", ie), ("pre-peak", ip), ("drop", idrop), ("softened tail", len(sig) - 1)]
 
 

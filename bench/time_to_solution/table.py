@@ -7,13 +7,15 @@ One row per run listed in ROWS below (skipped if its folder is missing): the
 scene, the settings, the steps and wall time of the run, and its errors
 against the scene's reference (compare.py). Machine and commit in the header.
 """
+import argparse
 import os
 import platform
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from compare import compare  # noqa: E402
+from compare import compare  # noqa: E402  (compare.py puts the dem2d package on the path)
+from dem2d.summary import read_status, status_steps  # noqa: E402
 
 # (run folder, scene, settings, reference folder, tension)
 ROWS = [
@@ -51,12 +53,6 @@ COLUMNS = ["scene", "settings", "steps", "wall_s", "peak_rel_error", "strain_at_
            "broken_i", "crack_jaccard"]
 
 
-def steps_of(run):
-    with open(os.path.join(run, "status.txt"), encoding="utf-8") as f:
-        line = f.readline()
-    return int(line.split(" at step ")[1].split(",")[0])
-
-
 def wall_of(log):
     """/usr/bin/time's "<seconds> s" (run.sh), else the solver's own profile total (stages only)."""
     with open(log, encoding="utf-8") as f:
@@ -70,7 +66,9 @@ def wall_of(log):
 
 
 def main():
-    runs = sys.argv[1]
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs_dir", help="run.sh's OUT/runs folder")
+    runs = ap.parse_args().runs_dir
     commit = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True,
                             cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()
     cpu = "unknown"
@@ -88,7 +86,8 @@ def main():
             continue
         m = compare(os.path.join(runs, ref), run, tension)
         m.setdefault("dw_max_diff", float("nan"))
-        row = {"scene": scene, "settings": settings, "steps": steps_of(run), "wall_s": wall_of(run + ".log")}
+        row = {"scene": scene, "settings": settings, "steps": status_steps(read_status(run)),
+               "wall_s": wall_of(run + ".log")}
         row.update(m)
         print(",".join(("%.4g" % row[c]) if isinstance(row[c], float) else str(row[c]) for c in COLUMNS))
 

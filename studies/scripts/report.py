@@ -5,11 +5,14 @@
     report.py assemble OUT REPORT.md <study report.md>... [--figures DIR]
     report.py check OUT/<study>/results.json SUBSTRING...   (CI: those statements must agree)
 
+The curves, measures and statistics come from the dem2d package (python/dem2d, docs/python.md).
+
 Every number in a table is measured on the runs; a statement whose check does
 not pass is reported as "no" with its number (nothing is tuned to pass).
 The checks and their thresholds are the paper's statements (model notes,
 issues 5, 8, 11); where the paper gives no number the table says "paper: —".
 """
+import argparse
 import glob
 import json
 import math
@@ -17,14 +20,18 @@ import os
 import shutil
 import sys
 
-import matplotlib
+_REPO_PYTHON = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
+if os.path.isdir(os.path.join(_REPO_PYTHON, "dem2d")):
+    sys.path.insert(0, _REPO_PYTHON)  # the source tree's package; else the installed one
+from dem2d import ensemble, figures, measures, vtp  # noqa: E402
+from dem2d.curves import interpolate, monotone_in_x  # noqa: E402
+from dem2d.reference import hordijk, hordijk_critical_opening  # noqa: E402
+from dem2d.statistics import coefficient_of_variation, cv_interval  # noqa: E402
+from dem2d.study_run import Run  # noqa: E402
+from dem2d.summary import flatten, read_micro_summary  # noqa: E402
+from dem2d.cracks import crack_band  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import history  # noqa: E402
-import vtp  # noqa: E402
+plt = figures.pyplot()
 
 
 def fmt(v, spec="%.3g"):
@@ -37,175 +44,35 @@ def yes(ok):
     return "n/a" if ok is None else ("yes" if ok else "**no**")
 
 
-def hordijk(w_over_wc):
-    """Cornelissen, Hordijk & Reinhardt (1986), c1 = 3, c2 = 6.93 (model notes §4)."""
-    c1, c2, x = 3.0, 6.93, w_over_wc
-    return (1 + (c1 * x) ** 3) * math.exp(-c2 * x) - x * (1 + c1 ** 3) * math.exp(-c2)
-
-
-def last_vtp(run, kind, stage=None):
-    """dem-post's VTK file of the final state, or of the snapshot nearest to a post-peak stage
-    (the first time the stress falls below stage·σ_peak after the peak)."""
-    files = sorted(glob.glob(os.path.join(run.dir, "post", "vtk", "run", kind + "_*.vtp")))
-    if not files:
-        return None
-    if stage is None:
-        return files[-1]
-    step = run.h["step"][-1]
-    for i in range(run.ipeak, len(run.stress)):
-        if run.stress[i] < stage * run.peak:
-            step = run.h["step"][i]
-            break
-    return min(files, key=lambda f: abs(int(os.path.basename(f).split("_")[-1].split(".")[0]) - step))
-
-
-# Opening of a link beyond which the report counts it as a crack: the elastic
-# elongation at the strength is u* = σ^max·h/k ≈ 1 µm (§4, h = 1 cm) and
-# 0.2–0.5 µm (§5 matrix, interface layer), the plastic range 99–250 µm; 10 µm is
-# thus well inside the softening branch.
-CRACK_OPENING = 10e-6  # m
-
-_CRACK_CACHE = {}
-
-
-def crack_data(run, stage=None):
-    """Opened links of the final state, from the geometry alone.
-
-    dem-post's crack layer is empty with the current snapshots (the solver
-    stores the bond state as the model's opaque record, dem-post looks for
-    bond_master/bond_state arrays), so the report finds the cracks itself: two
-    particles that share an edge of the mesh are neighbours; their link has
-    opened when the distance of their centres grew by more than CRACK_OPENING.
-    Returns {'segments': [((x, y), (x, y))], 'class': [...], 'links': n, 'all_class': [...]}
-    with class 0 aggregate (a), 1 matrix (m), 2 interface layer (i) as in dem-post.
-    """
-    f = last_vtp(run, "particles", stage)
-    if f in _CRACK_CACHE:
-        return _CRACK_CACHE[f]
-    if f is None:
-        return None
-    p = vtp.read(f)
-    pts, polys = p["points"], p["polys"]
-    disp = p["cell"].get("displacement", [])
-    phase = p["cell"].get("phase", [0] * len(polys))
-    agg = p["cell"].get("aggregate_id", [-1] * len(polys))
-    rot = p["cell"].get("rotation", [0.0] * len(polys))
-    ncomp = len(disp) // max(1, len(polys))
-    centre, ref = [], []
-    edges = {}
-    for i, poly in enumerate(polys):
-        v = [pts[k] for k in poly]
-        # Area centroid (shoelace) = centre of mass, about which the rotation acts.
-        a2 = cx = cy = 0.0
-        for (x0, y0), (x1, y1) in zip(v, v[1:] + v[:1]):
-            cr = x0 * y1 - x1 * y0
-            a2 += cr
-            cx += (x0 + x1) * cr
-            cy += (y0 + y1) * cr
-        c = (cx / (3 * a2), cy / (3 * a2))
-        c0 = (c[0] - disp[ncomp * i], c[1] - disp[ncomp * i + 1])
-        centre.append(c)
-        ref.append(c0)
-        co, si = math.cos(-rot[i]), math.sin(-rot[i])
-        vr = [(c0[0] + co * (x - c[0]) - si * (y - c[1]), c0[1] + si * (x - c[0]) + co * (y - c[1])) for x, y in v]
-        # Neighbours: particles whose reference edges have the same midpoint (mesh edges are >= 0.1 mm long).
-        for k in range(len(v)):
-            a, b = vr[k], vr[(k + 1) % len(v)]
-            key = (round((a[0] + b[0]) * 5e5), round((a[1] + b[1]) * 5e5))  # midpoint on a 1 µm grid
-            edges.setdefault(key, []).append((i, v[k], v[(k + 1) % len(v)]))
-
-    def cls(i, j):
-        if phase[i] == 1 and phase[j] == 1:
-            return 0 if agg[i] == agg[j] else 2
-        return 1 if phase[i] != 1 and phase[j] != 1 else 2
-
-    out = {"segments": [], "class": [], "links": 0, "all_class": []}
-    for owners in edges.values():
-        if len(owners) != 2 or owners[0][0] == owners[1][0]:
-            continue
-        (i, pa, pb), (j, _, _) = owners
-        out["links"] += 1
-        c = cls(i, j)
-        out["all_class"].append(c)
-        d_now = math.dist(centre[i], centre[j])
-        d_ref = math.dist(ref[i], ref[j])
-        if d_now - d_ref > CRACK_OPENING:
-            out["segments"].append((pa, pb))
-            out["class"].append(c)
-    _CRACK_CACHE[f] = out
-    return out
-
-
 def draw_crack_map(ax, run, title, stage=None):
     """Particles coloured by phase (aggregate dark), opened links black (paper Figs. 8, 10b, 12b)."""
-    from matplotlib.collections import LineCollection, PolyCollection
-    pf = last_vtp(run, "particles", stage)
+    pf = run.vtk_file("particles", stage)
     if pf is None:
         ax.set_title(title + " (no snapshot)")
         return
-    p = vtp.read(pf)
-    phase = p["cell"].get("phase", [0] * len(p["polys"]))
-    polys = [[p["points"][k] for k in poly] for poly in p["polys"]]
-    colours = ["#6f6f6f" if ph == 1 else "#d9d9d9" for ph in phase]
-    ax.add_collection(PolyCollection(polys, facecolors=colours, edgecolors="#f4f4f4", linewidths=0.2))
-    c = crack_data(run, stage)
-    if c and c["segments"]:
-        ax.add_collection(LineCollection(c["segments"], colors="k", linewidths=1.0))
-    xs = [q[0] for q in p["points"]]
-    ys = [q[1] for q in p["points"]]
-    # The specimen's extent (fragments flung far away would shrink the picture).
-    xs.sort()
-    ys.sort()
-    k = len(xs) // 100
-    pad = 0.05 * (xs[-1 - k] - xs[k])
-    ax.set_xlim(xs[k] - pad, xs[-1 - k] + pad)
-    ax.set_ylim(ys[k] - pad, ys[-1 - k] + pad)
-    ax.set_aspect("equal")
-    ax.set_xticks([])
-    ax.set_yticks([])
-    ax.set_title(title, fontsize=8)
+    c = run.opened_links(stage)
+    figures.draw_crack_map(ax, vtp.read_polydata(pf), c["segments"] if c else None, title)
 
 
-def crack_band(run):
-    """(opened links, height of the band holding 90 % of them / specimen height)."""
-    c = crack_data(run)
-    if not c or not c["segments"]:
-        return 0, None
-    ys = sorted(0.5 * (a[1] + b[1]) for a, b in c["segments"])
-    n = len(ys)
-    k = max(1, int(math.ceil(0.9 * n)))
-    band = min(ys[i + k - 1] - ys[i] for i in range(n - k + 1))
-    return n, band / run.height
+def run_crack_band(run):
+    """(opened links, height of the band holding 90 % of them / specimen height) of a run."""
+    c = run.opened_links()
+    return crack_band(c["segments"] if c else None, run.height)
 
 
 def save(fig, folder, name):
-    os.makedirs(folder, exist_ok=True)
-    path = os.path.join(folder, name)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
-    plt.close(fig)
+    figures.save_png(fig, os.path.join(folder, name), dpi=110, bbox_inches="tight")
     return os.path.join("figures", name)
 
 
 def curve_figure(folder, name, runs, x_of, y_of, xlabel, ylabel, title, extra=None):
-    fig, ax = plt.subplots(figsize=(5.5, 3.8))
-    for r in runs:
-        ax.plot(x_of(r), y_of(r), label=r.label, lw=1.2)
-    if extra:
-        extra(ax)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=9)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
-    return save(fig, folder, name)
+    figures.curves_figure(os.path.join(folder, name), [(x_of(r), y_of(r), r.label) for r in runs], xlabel, ylabel,
+                          title, extra)
+    return os.path.join("figures", name)
 
 
 def mpa(r):
     return [s / 1e6 for s in r.stress]
-
-
-def post_peak(r, xs):
-    return xs[r.ipeak:], r.stress[r.ipeak:]
 
 
 def run_table(runs, cols):
@@ -251,9 +118,8 @@ def tension_size(meta, runs, figs):
                        "crack width Δw [µm]", "nominal stress [MPa]", "Fig. 6b: stress–Δw, plates ①–⑥")
     # Normalised softening against Hordijk, w_c from the simulated G_F (area under σ–Δw after the peak).
     ref = runs[len(runs) // 2]
-    xs, ys = history.monotone(ref.dw[ref.dw_ipeak:], ref.dw_stress[ref.dw_ipeak:])
-    gf = sum(0.5 * (ys[i] + ys[i + 1]) * (xs[i + 1] - xs[i]) for i in range(len(xs) - 1))
-    wc = 5.136 * gf / ref.peak if ref.peak > 0 else 0
+    gf = measures.fracture_energy(ref.dw[ref.dw_ipeak:], ref.dw_stress[ref.dw_ipeak:])
+    wc = hordijk_critical_opening(gf, ref.peak) if ref.peak > 0 else 0
     def hord(ax):
         if wc > 0:
             w = [wc * i / 100 for i in range(101)]
@@ -262,7 +128,6 @@ def tension_size(meta, runs, figs):
                       lambda r: [(w - r.dw[r.dw_ipeak]) * 1e6 for w in r.dw[r.dw_ipeak:]],
                       lambda r: [s / r.peak for s in r.dw_stress[r.dw_ipeak:]], "crack opening after the peak [µm]",
                       "σ / σ_peak", "Softening branch against Hordijk", hord)
-    crack_run = runs[-1]
     fig, axes = plt.subplots(1, len(runs), figsize=(2.0 * len(runs), 4.0))
     for ax, r in zip(axes, runs):
         draw_crack_map(ax, r, r.label)
@@ -273,10 +138,7 @@ def tension_size(meta, runs, figs):
     dev = max(abs(p / mean - 1) for p in peaks)
     # Post-peak steepness: secant slope from the peak to the lowest drop level every run reaches.
     level = min(0.8, max(r.final_fraction() for r in runs) + 0.02)
-    slopes = []
-    for r in runs:
-        d = r.post_peak_strain_to(level)
-        slopes.append((1 - level) * r.peak / d if d and d > 0 else None)
+    slopes = [measures.secant_slope_to(r.strain, r.stress, r.ipeak, level) for r in runs]
     ordered = None
     if all(s is not None for s in slopes):
         inversions = sum(1 for i in range(len(slopes)) for j in range(i + 1, len(slopes)) if slopes[j] < slopes[i])
@@ -285,24 +147,15 @@ def tension_size(meta, runs, figs):
     else:
         slope_txt = "not every plate fell to %.2f σ_peak" % level
     # Coincidence of the σ–Δw post-peak branches on their common Δw range.
-    branches = []
-    for r in runs:
-        x, y = history.monotone([w - r.dw[r.dw_ipeak] for w in r.dw[r.dw_ipeak:]], r.dw_stress[r.dw_ipeak:])
-        branches.append((x, y))
-    wmax = min(b[0][-1] for b in branches)
-    grid = [wmax * i / 50 for i in range(51)]
-    vals = [history.interpolate(x, y, grid) for x, y in branches]
-    diff = 0.0
-    for k in range(len(grid)):
-        col = [v[k] for v in vals if not math.isnan(v[k])]
-        if len(col) > 1:
-            diff = max(diff, (max(col) - min(col)) / mean)
+    branches = [monotone_in_x([w - r.dw[r.dw_ipeak] for w in r.dw[r.dw_ipeak:]], r.dw_stress[r.dw_ipeak:])
+                for r in runs]
+    diff, wmax = ensemble.spread_on_common_range(branches, mean)
     # Hordijk at the deepest common point of the reference run.
     tail = None
     if wc > 0:
         w_end = (ref.dw[-1] - ref.dw[ref.dw_ipeak])
         tail = (w_end / wc, ref.dw_stress[-1] / ref.peak, hordijk(min(w_end / wc, 1.0)))
-    bands = [crack_band(r) for r in runs]
+    bands = [run_crack_band(r) for r in runs]
     band_txt = ", ".join("%s: %d, %s" % (r.label.split()[0], n, fmt(b, "%.2f")) for r, (n, b) in zip(runs, bands))
     single = all(n > 0 and b is not None and b < 0.25 for n, b in bands) if all(n > 0 for n, _ in bands) else None
     rows = [
@@ -361,40 +214,11 @@ def compression_platens(meta, runs, figs):
     return out + run_table(runs, COMMON_COLS) + [""] + statements_table(rows)
 
 
-def summary_numbers(run):
-    import yaml
-    p = os.path.join(run.meta["specimen"], "micro.summary.yaml")
-    if not os.path.exists(p):
-        return None
-    with open(p, encoding="utf-8") as f:
-        return yaml.safe_load(f)
-
-
-def flatten(d, prefix=""):
-    out = {}
-    for k, v in (d or {}).items():
-        if isinstance(v, dict):
-            out.update(flatten(v, prefix + k + "."))
-        else:
-            out[prefix + k] = v
-    return out
-
-
 def composition_row(run, paper):
-    s = flatten(summary_numbers(run))
+    s = flatten(read_micro_summary(os.path.join(run.meta["specimen"], "micro.summary.yaml")))
     keys = [k for k in s if any(w in k for w in ("particles", "aggregate", "matrix", "fraction", "macro", "bonds"))]
     txt = ", ".join("%s = %s" % (k, s[k]) for k in sorted(keys)[:8]) if keys else "no summary"
     return ("Sample composition (%s)" % run.label, paper, txt, None)
-
-
-def ensemble(runs, n=200):
-    emax = min(max(r.strain) for r in runs)
-    grid = [emax * i / n for i in range(n + 1)]
-    vals = [history.interpolate(*history.monotone(r.strain, r.stress), grid) for r in runs]
-    mean = [sum(v[k] for v in vals) / len(vals) for k in range(len(grid))]
-    lo = [min(v[k] for v in vals) for k in range(len(grid))]
-    hi = [max(v[k] for v in vals) for k in range(len(grid))]
-    return grid, mean, lo, hi
 
 
 def sibling_runs(meta, study_name):
@@ -404,35 +228,12 @@ def sibling_runs(meta, study_name):
         return []
     with open(path, encoding="utf-8") as fh:
         other = json.load(fh)
-    return [history.Run(m) for m in other["runs"] if os.path.exists(os.path.join(m["dir"], "run", "history.csv"))]
-
-
-def coefficient_of_variation(values):
-    m = sum(values) / len(values)
-    return math.sqrt(sum((v - m) ** 2 for v in values) / max(1, len(values) - 1)) / m
-
-
-def cv_interval(values):
-    """90 % interval of the coefficient of variation of the population `values` come from, by normal
-    theory: (n − 1) s²/σ² is χ² with n − 1 degrees of freedom, so σ lies in
-    s·√((n − 1)/χ²(0.95)) … s·√((n − 1)/χ²(0.05)); the quantiles by Wilson and Hilferty's cube-root
-    approximation (within 1 % of the tables from 3 degrees of freedom on), the mean taken as exact
-    (its own error is a factor 1/√n smaller). With seven values the interval is wide (0.69 … 1.92 × the
-    sample's value): seven samples say little about the scatter of the population."""
-    n = len(values)
-    cv = coefficient_of_variation(values)
-    k = n - 1
-
-    def chi2(z):
-        return k * (1.0 - 2.0 / (9.0 * k) + z * math.sqrt(2.0 / (9.0 * k))) ** 3
-
-    z95 = 1.6448536
-    return cv * math.sqrt(k / chi2(z95)), cv * math.sqrt(k / chi2(-z95))
+    return [Run(m) for m in other["runs"] if os.path.exists(os.path.join(m["dir"], "run", "history.csv"))]
 
 
 # ---------------------------------------------------------------- §5.2.1
 def micro_compression(meta, runs, figs):
-    grid, mean, lo, hi = ensemble(runs)
+    grid, mean, lo, hi = ensemble.mean_curve([(r.strain, r.stress) for r in runs])
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     ax.fill_between(grid, [v / 1e6 for v in lo], [v / 1e6 for v in hi], color="0.85", label="min–max of the seeds")
     ax.plot(grid, [v / 1e6 for v in mean], "k-", lw=2, label="⟨sim*i⟩")
@@ -448,13 +249,13 @@ def micro_compression(meta, runs, figs):
     f11 = save(fig, figs, "fig10b_crack_map.png")
     ip = max(range(len(mean)), key=lambda k: mean[k])
     no_peak = ip >= len(mean) - 3 or mean[-1] > 0.98 * mean[ip]  # the runs ended before the peak
-    e0 = history.initial_slope(grid, mean)
+    e0 = measures.initial_slope(grid, mean)
     secant = mean[ip] / grid[ip] if grid[ip] > 0 else float("nan")
     peaks = [r.peak for r in runs]
     cv = coefficient_of_variation(peaks)
     cv_lo, cv_hi = cv_interval(peaks) if len(peaks) >= 3 else (float("nan"), float("nan"))
     # The same scatter before any seed peaks (docs/microstructure.md: the curves split after ε ≈ 2e-3).
-    early = [history.interpolate(r.strain, r.stress, [2.0e-3])[0] for r in runs]
+    early = [interpolate(r.strain, r.stress, [2.0e-3])[0] for r in runs]
     early = [v for v in early if not math.isnan(v)]
     early_txt = ""
     if len(early) >= 2:
@@ -477,7 +278,7 @@ def micro_compression(meta, runs, figs):
                 fmt(ours, "%.2f"), len(soft_rel), len(runs), fmt(du_rel, "%.2f"))
             cmp_ok = (ours > du_rel) if (ours is not None and du_rel is not None) else None
     # Where the interfaces fail: share of class (i) among detached vs all bonds of sim*1.
-    c = crack_data(runs[0])
+    c = runs[0].opened_links()
     crack_txt, crack_ok = "no opened link", None
     if c and c["segments"]:
         cls = c["class"]
@@ -564,9 +365,9 @@ def micro_tension(meta, runs, figs):
     wmax = min(r.dw[-1] - r.dw[r.dw_ipeak] for r in runs)
     tails = []
     for r in runs:
-        x, y = history.monotone([w - r.dw[r.dw_ipeak] for w in r.dw[r.dw_ipeak:]],
-                                [s / r.peak for s in r.dw_stress[r.dw_ipeak:]])
-        tails.append(history.interpolate(x, y, [wmax * 0.999])[0])
+        x, y = monotone_in_x([w - r.dw[r.dw_ipeak] for w in r.dw[r.dw_ipeak:]],
+                             [s / r.peak for s in r.dw_stress[r.dw_ipeak:]])
+        tails.append(interpolate(x, y, [wmax * 0.999])[0])
     # The paper's claim is qualitative (more dispersion, more stress transfer late in the softening):
     # every dispersion above the smallest must keep a tail at least 0.05 σ_peak higher than it; the
     # order among the larger ones is reported, not judged (differences of a few % are run-to-run noise).
@@ -639,7 +440,7 @@ def study(meta_path):
     with open(meta_path, encoding="utf-8") as f:
         meta = json.load(f)
     sdir = os.path.dirname(os.path.abspath(meta_path))
-    runs = [history.Run(m) for m in meta["runs"]]
+    runs = [Run(m) for m in meta["runs"]]
     sizes = sorted({"%.0f×%.0f cm" % (r.width * 100, r.height * 100) for r in runs})
     body = HANDLERS[meta["report"]](meta, runs, os.path.join(sdir, "figures"))
     head = ["## %s" % meta["title"], "",
@@ -657,7 +458,7 @@ def study(meta_path):
     os.replace(os.path.join(sdir, "results.json.tmp"), os.path.join(sdir, "results.json"))
 
 
-def assemble(out_dir, report, parts, figures=None):
+def assemble(out_dir, report, parts, figures_dir=None):
     versions = []
     roots = sorted({os.path.dirname(os.path.dirname(os.path.abspath(p))) for p in parts} or {os.path.abspath(out_dir)})
     for root in roots:
@@ -702,10 +503,10 @@ def assemble(out_dir, report, parts, figures=None):
         with open(part, encoding="utf-8") as f:
             text = f.read()
         name = os.path.basename(sdir)
-        if figures:
+        if figures_dir:
             # Figures go to figures/<variant of this part>/<study>, so a report
             # that mixes full and quick studies keeps the two apart.
-            dest = os.path.join(os.path.dirname(os.path.abspath(figures)), part_variant[part], name)
+            dest = os.path.join(os.path.dirname(os.path.abspath(figures_dir)), part_variant[part], name)
             os.makedirs(dest, exist_ok=True)
             for png in glob.glob(os.path.join(sdir, "figures", "*.png")):
                 shutil.copy2(png, dest)
@@ -736,24 +537,28 @@ def check(results_path, wanted):
     return 1 if failed else 0
 
 
-def main(argv):
-    if len(argv) >= 2 and argv[0] == "study":
-        study(argv[1])
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("study", help="one study's report.md, results.json and figures")
+    p.add_argument("study_json")
+    p = sub.add_parser("assemble", help="REPORT.md from study reports")
+    p.add_argument("out_dir")
+    p.add_argument("report")
+    p.add_argument("parts", nargs="*", help="the studies' report.md, in the order of the report")
+    p.add_argument("--figures", help="copy the figures to DIR/../<variant>/<study> and link them there")
+    p = sub.add_parser("check", help="CI: every statement containing one of the substrings must agree")
+    p.add_argument("results_json")
+    p.add_argument("wanted", nargs="+")
+    a = ap.parse_args(argv)
+    if a.command == "study":
+        study(a.study_json)
         return 0
-    if len(argv) >= 3 and argv[0] == "assemble":
-        figures = None
-        args = argv[1:]
-        if "--figures" in args:
-            k = args.index("--figures")
-            figures = args[k + 1]
-            args = args[:k] + args[k + 2:]
-        assemble(args[0], args[1], args[2:], figures)
+    if a.command == "assemble":
+        assemble(a.out_dir, a.report, a.parts, a.figures)
         return 0
-    if len(argv) >= 3 and argv[0] == "check":
-        return check(argv[1], argv[2:])
-    print(__doc__, file=sys.stderr)
-    return 2
+    return check(a.results_json, a.wanted)
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(main())

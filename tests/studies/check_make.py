@@ -16,10 +16,16 @@
         control; generated into OUT-paper), the default (into OUT) leaves the
         scene configs' own; an unknown SETTINGS is refused.
 """
+import argparse
 import os
 import re
 import subprocess
 import sys
+
+_REPO_PYTHON = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
+if os.path.isdir(os.path.join(_REPO_PYTHON, "dem2d")):
+    sys.path.insert(0, _REPO_PYTHON)  # the source tree's package; else the installed one
+from dem2d.config import resolved_yaml  # noqa: E402  (the include merge the tools do)
 
 EXPECTED_FULL = {
     "tension_size": ["h10", "h20", "h30", "h40", "h64", "h72"],
@@ -105,9 +111,6 @@ def dependants(studies, out, bin_dir):
 
 
 def settings(studies, out, bin_dir):
-    sys.path.insert(0, os.path.join(studies, "scripts"))
-    from history import resolved_yaml  # the include merge the tools do
-
     def solve_keys(root, study, run):
         return resolved_yaml(os.path.join(root, study, "runs", run, "solve.yaml"))
 
@@ -135,7 +138,10 @@ def settings(studies, out, bin_dir):
 
 if __name__ == "__main__":
     modes = {"list-full": list_full, "dependants": dependants, "settings": settings}
-    if len(sys.argv) != 5 or sys.argv[1] not in modes:
-        print(__doc__)
-        sys.exit(2)
-    modes[sys.argv[1]](*sys.argv[2:])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("mode", choices=sorted(modes))
+    ap.add_argument("studies_dir")
+    ap.add_argument("out")
+    ap.add_argument("bin")
+    a = ap.parse_args()
+    modes[a.mode](a.studies_dir, a.out, a.bin)
