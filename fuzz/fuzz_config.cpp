@@ -11,11 +11,11 @@ struct Item {
   double value = 0;
 };
 struct Any {
-  double x = 0;
-  long long n = 0;
+  double x = 1.0;
+  long long n = 3;
   bool b = false;
-  std::string t, p;
-  std::vector<double> v;
+  std::string t = "one", p = "f.vtp";
+  std::vector<double> v{1.0};
   std::vector<Item> items;
 };
 } // namespace
@@ -24,15 +24,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using dem::config::Range;
   Any a;
   dem::config::Schema s;
-  s.real("a.x", &a.x, 1.0, "m", "x", Range::greater_than(0));
-  s.integer("a.n", &a.n, 3, "n", Range::between(1, 100));
-  s.boolean("b", &a.b, false, "b");
-  s.text("t", &a.t, "one", "t", {"one", "two"});
-  s.path("p", &a.p, "f.vtp", "p");
-  s.real_list("v", &a.v, {1.0}, "m", "v");
+  s.real("a.x", &a.x, "m", "x", Range::greater_than(0));
+  s.integer("a.n", &a.n, "n", Range::between(1, 100));
+  s.boolean("b", &a.b, "b");
+  s.text("t", &a.t, "t", {"one", "two"});
+  s.path("p", &a.p, "p");
+  s.real_list("v", &a.v, "m", "v");
   s.list<Item>("items", &a.items, "items", [](dem::config::Schema& is, Item& it) {
-    is.text("name", &it.name, "", "name");
-    is.real("value", &it.value, 0.0, "Pa", "value", Range::at_least(0));
+    is.text("name", &it.name, "name");
+    is.real("value", &it.value, "Pa", "value", Range::at_least(0));
   });
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {

@@ -15,30 +15,30 @@ namespace dem::mesh {
 using config::Range;
 
 void declare_mesh_config(config::Schema& s, MeshConfig& c) {
-  s.path("output.file", &c.output_file, "out/mesh/particle_mesh.vtp",
+  s.path("output.file", &c.output_file,
          "particle-mesh file to write (VTK XML PolyData, format dem2d-particle-mesh v1)");
-  s.text("domain.shape", &c.shape, "rectangle", "specimen shape: an axis-aligned rectangle or a gmsh geometry",
+  s.text("domain.shape", &c.shape, "specimen shape: an axis-aligned rectangle or a gmsh geometry",
          {"rectangle", "gmsh"});
-  s.real("domain.width", &c.width, 0.40, "m", "rectangle width (x)", Range::greater_than(0));
-  s.real("domain.height", &c.height, 0.10, "m", "rectangle height (y)", Range::greater_than(0));
-  s.path("domain.geo_file", &c.geo_file, "", "gmsh geometry file (.geo) when domain.shape is gmsh");
-  s.real("domain.mesh_size_factor", &c.mesh_size_factor, 1.0, "1",
+  s.real("domain.width", &c.width, "m", "rectangle width (x)", Range::greater_than(0));
+  s.real("domain.height", &c.height, "m", "rectangle height (y)", Range::greater_than(0));
+  s.path("domain.geo_file", &c.geo_file, "gmsh geometry file (.geo) when domain.shape is gmsh");
+  s.real("domain.mesh_size_factor", &c.mesh_size_factor, "1",
          "factor on every mesh size of the .geo (gmsh Mesh.MeshSizeFactor)", Range::greater_than(0));
-  s.integer("particles.count", &c.count, 0, "number of particles wanted (0: domain area / particles.mean_area)",
+  s.integer("particles.count", &c.count, "number of particles wanted (0: domain area / particles.mean_area)",
             Range::at_least(0));
-  s.real("particles.mean_area", &c.mean_area, 1e-4, "m^2", "mean particle area (used when particles.count is 0)",
+  s.real("particles.mean_area", &c.mean_area, "m^2", "mean particle area (used when particles.count is 0)",
          Range::greater_than(0));
-  s.text("seeds.source", &c.seed_source, "random",
+  s.text("seeds.source", &c.seed_source,
          "seed points: uniform random with a minimum spacing, or the nodes of gmsh's 2D mesh (follow its size field)",
          {"random", "gmsh_nodes"});
-  s.integer("seeds.random_seed", &c.random_seed, 1, "seed of the random number generator (mt19937_64)",
+  s.integer("seeds.random_seed", &c.random_seed, "seed of the random number generator (mt19937_64)",
             Range::at_least(0));
-  s.real("seeds.min_spacing", &c.min_spacing, 0.5, "1",
+  s.real("seeds.min_spacing", &c.min_spacing, "1",
          "minimum distance between seeds as a fraction of sqrt(area/count); above ~0.8 random addition jams",
          Range::between(0, 0.9));
-  s.integer("seeds.lloyd_iterations", &c.lloyd_iterations, 0,
+  s.integer("seeds.lloyd_iterations", &c.lloyd_iterations,
             "Lloyd iterations (move each seed to its cell's centroid): more regular particles", Range::between(0, 1000));
-  s.real("merge.min_edge_fraction", &c.min_edge_fraction, 0.02, "1",
+  s.real("merge.min_edge_fraction", &c.min_edge_fraction, "1",
          "vertices closer than this fraction of sqrt(mean particle area) are merged (no shorter interfaces)",
          Range{0.0, 0.5, false, true});
 }

@@ -12,15 +12,15 @@
 namespace dem::mesh {
 
 struct MeshConfig {
-  std::string output_file;     // the particle-mesh file (.vtp)
-  std::string shape;           // "rectangle" or "gmsh"
+  std::string output_file = "out/mesh/particle_mesh.vtp"; // the particle-mesh file (.vtp)
+  std::string shape = "rectangle"; // "rectangle" or "gmsh"
   double width = 0.40;         // m, rectangle
   double height = 0.10;        // m, rectangle
   std::string geo_file;        // gmsh geometry (.geo)
   double mesh_size_factor = 1; // 1, scales the .geo's mesh sizes
   long long count = 0;         // particles requested (0: from mean_area)
   double mean_area = 1e-4;     // m², mean particle area
-  std::string seed_source;     // "random" or "gmsh_nodes"
+  std::string seed_source = "random"; // "random" or "gmsh_nodes"
   long long random_seed = 1;
   double min_spacing = 0.5;    // 1, minimum seed distance as a fraction of sqrt(A/N)
   long long lloyd_iterations = 0;

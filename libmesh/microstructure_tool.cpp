@@ -13,54 +13,54 @@ namespace dem::micro {
 
 void declare_microstructure_config(config::Schema& s, MicrostructureConfig& c) {
   using config::Range;
-  s.path("input.mesh", &c.input_mesh, "", "particle mesh written by dem-mesh (.vtp)", true);
-  s.path("output.mesh", &c.output_mesh, "", "particle mesh with cell data phase and aggregate_id (.vtp)", true);
-  s.path("output.summary", &c.output_summary, "", "optional YAML summary (counts, fractions); empty for none");
-  s.integer("seed", &c.seed, 1, "random seed of the arrangement (macro seeds, angles, scatter, shapes, positions)",
+  s.required_path("input.mesh", &c.input_mesh, "particle mesh written by dem-mesh (.vtp)");
+  s.required_path("output.mesh", &c.output_mesh, "particle mesh with cell data phase and aggregate_id (.vtp)");
+  s.path("output.summary", &c.output_summary, "optional YAML summary (counts, fractions); empty for none");
+  s.integer("seed", &c.seed, "random seed of the arrangement (macro seeds, angles, scatter, shapes, positions)",
             Range::at_least(0));
-  s.text("method", &c.method, "overlay",
+  s.text("method", &c.method,
          "how aggregates are placed: overlay (paper §5.1: scaled and rotated macro particles), grading "
          "(take-and-place from a grading curve), image (segmented PGM or PNG image)",
          {"overlay", "grading", "image"});
-  s.text("inside_test", &c.inside_test, "majority",
+  s.text("inside_test", &c.inside_test,
          "a fine particle is aggregate if more than half of its area is covered (majority) or its centroid is (centroid)",
          {"majority", "centroid"});
-  s.text("aggregate_pairs", &c.aggregate_pairs, "interface",
+  s.text("aggregate_pairs", &c.aggregate_pairs,
          "class of a bond between two different aggregates: interface (i) or aggregate (a); the paper is silent",
          {"interface", "aggregate"});
-  s.real("target_fraction", &c.target_fraction, 0.525, "1",
+  s.real("target_fraction", &c.target_fraction, "1",
          "aggregate area / specimen area (overlay, grading); paper: 0.525 compression, 0.384 tension", Range::open(0, 1));
-  s.integer("overlay.macro_count", &c.macro_count, 46, "number of macro particles (aggregates); paper: 46 and 220",
+  s.integer("overlay.macro_count", &c.macro_count, "number of macro particles (aggregates); paper: 46 and 220",
             Range::at_least(1));
-  s.integer("overlay.lloyd_iterations", &c.lloyd_iterations, 2,
+  s.integer("overlay.lloyd_iterations", &c.lloyd_iterations,
             "Lloyd relaxations of the macro tessellation (0: Poisson Voronoi)", Range::between(0, 100));
-  s.real("overlay.max_rotation", &c.max_rotation, 180.0, "deg", "macro particles rotate by an angle uniform in [-max, max]",
+  s.real("overlay.max_rotation", &c.max_rotation, "deg", "macro particles rotate by an angle uniform in [-max, max]",
          Range::between(0, 180));
-  s.real("overlay.scale_scatter", &c.scale_scatter, 0.0, "1",
+  s.real("overlay.scale_scatter", &c.scale_scatter, "1",
          "a: scale factor of macro particle k is s*(1 + a*u_k), u_k uniform in [-1, 1]", Range::between(0, 0.9));
-  s.text("grading.curve", &c.curve, "fuller", "grading curve: fuller (P = (d/d_max)^q) or table (sieve_sizes, passing)",
+  s.text("grading.curve", &c.curve, "grading curve: fuller (P = (d/d_max)^q) or table (sieve_sizes, passing)",
          {"fuller", "table"});
-  s.real("grading.d_min", &c.d_min, 0.004, "m", "smallest aggregate size (equivalent diameter) of a Fuller curve",
+  s.real("grading.d_min", &c.d_min, "m", "smallest aggregate size (equivalent diameter) of a Fuller curve",
          Range::greater_than(0));
-  s.real("grading.d_max", &c.d_max, 0.016, "m", "largest aggregate size of a Fuller curve", Range::greater_than(0));
-  s.real("grading.fuller_exponent", &c.fuller_exponent, 0.5, "1", "q of the Fuller curve", Range::open(0, 5));
-  s.real_list("grading.sieve_sizes", &c.sieve_sizes, {}, "m", "table curve: increasing sieve sizes",
+  s.real("grading.d_max", &c.d_max, "m", "largest aggregate size of a Fuller curve", Range::greater_than(0));
+  s.real("grading.fuller_exponent", &c.fuller_exponent, "1", "q of the Fuller curve", Range::open(0, 5));
+  s.real_list("grading.sieve_sizes", &c.sieve_sizes, "m", "table curve: increasing sieve sizes",
               Range::greater_than(0));
-  s.real_list("grading.passing", &c.passing, {}, "1", "table curve: cumulative passing fraction (by area) per size",
+  s.real_list("grading.passing", &c.passing, "1", "table curve: cumulative passing fraction (by area) per size",
               Range::between(0, 1));
-  s.real("grading.min_gap", &c.min_gap, 0.0005, "m", "smallest distance between two aggregates and to the boundary",
+  s.real("grading.min_gap", &c.min_gap, "m", "smallest distance between two aggregates and to the boundary",
          Range::at_least(0));
-  s.integer("grading.vertices_min", &c.vertices_min, 5, "fewest vertices of an aggregate polygon", Range::between(3, 64));
-  s.integer("grading.vertices_max", &c.vertices_max, 10, "most vertices of an aggregate polygon", Range::between(3, 64));
-  s.real("grading.aspect_min", &c.aspect_min, 0.6, "1", "smallest aspect ratio of an aggregate (uniform in [min, 1])",
+  s.integer("grading.vertices_min", &c.vertices_min, "fewest vertices of an aggregate polygon", Range::between(3, 64));
+  s.integer("grading.vertices_max", &c.vertices_max, "most vertices of an aggregate polygon", Range::between(3, 64));
+  s.real("grading.aspect_min", &c.aspect_min, "1", "smallest aspect ratio of an aggregate (uniform in [min, 1])",
          Range::between(0.1, 1));
-  s.integer("grading.max_attempts", &c.max_attempts, 5000, "random positions tried per aggregate before giving up",
+  s.integer("grading.max_attempts", &c.max_attempts, "random positions tried per aggregate before giving up",
             Range::at_least(1));
-  s.path("image.file", &c.image_file, "", "segmented image (PGM P2/P5, or 8-bit PNG) stretched over the specimen");
+  s.path("image.file", &c.image_file, "segmented image (PGM P2/P5, or 8-bit PNG) stretched over the specimen");
   s.list<GreyLevel>("image.levels", &c.levels, "grey level -> phase; every level in the image must be listed",
                     [](config::Schema& item, GreyLevel& l) {
-                      item.integer("grey", &l.grey, 0, "grey level", config::Range::between(0, 65535));
-                      item.text("phase", &l.phase, "matrix", "phase of this level", {"matrix", "aggregate"});
+                      item.integer("grey", &l.grey, "grey level", config::Range::between(0, 65535));
+                      item.text("phase", &l.phase, "phase of this level", {"matrix", "aggregate"});
                     });
 }
 

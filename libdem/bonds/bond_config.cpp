@@ -12,61 +12,61 @@ namespace dem {
 using config::Range;
 
 void declare_bond_config(config::Schema& schema, BondConfig& cfg) {
-  schema.text("bonds.model", &cfg.model, "none",
+  schema.text("bonds.model", &cfg.model,
               "cohesive bonds along shared edges: none (non-cohesive DEM, paper §2) or interface "
               "(edge interfaces with Mohr–Coulomb softening plasticity, paper §4) or beam (Timoshenko beams between "
               "the centres of mass, brittle breaking rule, paper §3, docs/beams.md)",
               {"none", "interface", "beam"});
-  schema.integer("bonds.n_ip", &cfg.n_ip, 8,
+  schema.integer("bonds.n_ip", &cfg.n_ip,
                  "integration points (spring sets) per interface, at the midpoints of n_ip equal segments "
                  "(default from the convergence study in docs/bonds.md)",
                  Range::at_least(1));
   InterfaceConfig& c = cfg.interface;
-  schema.real("bonds.interface.k_n", &c.k_n, 1.2e10, "N/m^2",
+  schema.real("bonds.interface.k_n", &c.k_n, "N/m^2",
               "normal stiffness (paper §4: 1200 kN/cm²); whole_bond reading: the whole interface's "
               "stiffness per unit thickness, traction = k_n·u/h; per_length reading: Pa/m, traction = k_n·u",
               Range::greater_than(0));
-  schema.real("bonds.interface.k_t", &c.k_t, 3.6e9, "N/m^2",
+  schema.real("bonds.interface.k_t", &c.k_t, "N/m^2",
               "tangential stiffness (paper §4: 360 kN/cm²), same reading as k_n", Range::greater_than(0));
-  schema.text("bonds.interface.stiffness_reading", &c.stiffness_reading, "whole_bond",
+  schema.text("bonds.interface.stiffness_reading", &c.stiffness_reading,
               "reading of Eqs. (18)-(19): whole_bond (each of n_ip points k/n_ip, σ = f/(h/n_ip), model notes "
               "§1) or per_length (k is a stiffness per unit interface length)",
               {"whole_bond", "per_length"});
-  schema.real("bonds.interface.sigma_n_max", &c.sigma_n_max, 1.2e6, "Pa",
+  schema.real("bonds.interface.sigma_n_max", &c.sigma_n_max, "Pa",
               "mean tensile strength σ_n^max (paper §4: 0.12 kN/cm²)", Range::greater_than(0));
-  schema.real("bonds.interface.sigma_t_max", &c.sigma_t_max, 1.2e6, "Pa",
+  schema.real("bonds.interface.sigma_t_max", &c.sigma_t_max, "Pa",
               "mean cohesion σ_t^max (paper §4: 0.12 kN/cm²)", Range::greater_than(0));
-  schema.real("bonds.interface.gamma", &c.gamma_deg, 10.0, "deg", "angle γ of the tension surface f1 (Eq. 12)",
+  schema.real("bonds.interface.gamma", &c.gamma_deg, "deg", "angle γ of the tension surface f1 (Eq. 12)",
               Range::open(0, 90));
-  schema.real("bonds.interface.phi", &c.phi_deg, 26.6, "deg", "friction angle φ of the shear surface f2 (Eq. 12)",
+  schema.real("bonds.interface.phi", &c.phi_deg, "deg", "friction angle φ of the shear surface f2 (Eq. 12)",
               Range::open(0, 90));
-  schema.real("bonds.interface.psi", &c.psi_deg, 0.0, "deg",
+  schema.real("bonds.interface.psi", &c.psi_deg, "deg",
               "dilatancy angle ψ of the shear potential g2 (Eq. 13), 0 ≤ ψ ≤ φ", Range::between(0, 90));
-  schema.real("bonds.interface.G_fn", &c.G_fn, 59.4, "J/m^2",
+  schema.real("bonds.interface.G_fn", &c.G_fn, "J/m^2",
               "mode-I fracture energy G_f,n (paper §4: 5.94e-4, printed kN/cm², dimensionally kN/cm)",
               Range::greater_than(0));
-  schema.real("bonds.interface.G_ft", &c.G_ft, 298.0, "J/m^2", "mode-II fracture energy G_f,t (paper §4: 2.98e-3)",
+  schema.real("bonds.interface.G_ft", &c.G_ft, "J/m^2", "mode-II fracture energy G_f,t (paper §4: 2.98e-3)",
               Range::greater_than(0));
-  schema.real("bonds.interface.scatter", &c.scatter, 0.10, "1",
+  schema.real("bonds.interface.scatter", &c.scatter, "1",
               "half-width a of the per-interface strength scatter: uniform on mean·[1-a, 1+a] (paper §4: ±10 %)",
               Range{0.0, 1.0, false, true});
-  schema.text("bonds.interface.scatter_mode", &c.scatter_mode, "same",
+  schema.text("bonds.interface.scatter_mode", &c.scatter_mode,
               "same: one draw per interface scales σ_n^max and σ_t^max alike; independent: one draw each",
               {"same", "independent"});
-  schema.boolean("bonds.interface.allow_snap_back", &c.allow_snap_back, false,
+  schema.boolean("bonds.interface.allow_snap_back", &c.allow_snap_back,
                  "accept interfaces whose fracture energy is not larger than the elastic energy at the peak "
                  "(G_f <= ½σ^max·u*); such points then fail without a softening branch");
-  schema.boolean("bonds.interface.closed_form_elastic", &c.closed_form_elastic, true,
+  schema.boolean("bonds.interface.closed_form_elastic", &c.closed_form_elastic,
                  "evaluate never-yielded interfaces, and yielded ones while a bound proves all their points "
                  "elastic (resting), in closed form (false: every point through the return mapping; same "
                  "result to round-off, for verification)");
-  schema.text("bonds.phases.mode", &cfg.classes.mode, "auto",
+  schema.text("bonds.phases.mode", &cfg.classes.mode,
               "per-class interface parameters (paper §5.1, Eq. 21): auto (on when the mesh has aggregate "
               "particles, phase 1), on (also for a matrix-only mesh: every bond class (m) with bonds.phases.matrix), "
               "off (every bond bonds.interface.*); when on, k_n, k_t, sigma^max and G_f come from "
               "bonds.phases.*, everything else from bonds.interface.*",
               {"auto", "on", "off"});
-  schema.text("bonds.phases.aggregate_pairs", &cfg.classes.aggregate_pairs, "interface",
+  schema.text("bonds.phases.aggregate_pairs", &cfg.classes.aggregate_pairs,
               "class of a bond between two different aggregates (the paper is silent): interface (i) or "
               "aggregate (a); docs/microstructure.md gives the reasons for the default",
               {"interface", "aggregate"});

@@ -102,41 +102,40 @@ constexpr InterfaceParameters class_parameters(InterfaceClass c, const PhasePara
 // under `prefix` (e.g. "bonds.phases"): prefix.matrix.k_n, prefix.ratios.aggregate.k_n, ...
 inline void declare_phase_parameters(config::Schema& s, const std::string& prefix, PhaseParameters& p) {
   using config::Range;
-  const PhaseParameters d; // defaults
   const std::string m = prefix + ".matrix.";
-  s.real(m + "k_n", &p.matrix.k_n, d.matrix.k_n, "N/m^2", "matrix normal stiffness k_n^(m) (paper §5: 2000 kN/cm^2)",
+  s.real(m + "k_n", &p.matrix.k_n, "N/m^2", "matrix normal stiffness k_n^(m) (paper §5: 2000 kN/cm^2)",
          Range::greater_than(0));
-  s.real(m + "k_t", &p.matrix.k_t, d.matrix.k_t, "N/m^2", "matrix tangential stiffness k_t^(m) (paper: 600 kN/cm^2)",
+  s.real(m + "k_t", &p.matrix.k_t, "N/m^2", "matrix tangential stiffness k_t^(m) (paper: 600 kN/cm^2)",
          Range::greater_than(0));
-  s.real(m + "sigma_n_max", &p.matrix.sigma_n_max, d.matrix.sigma_n_max, "Pa",
+  s.real(m + "sigma_n_max", &p.matrix.sigma_n_max, "Pa",
          "matrix tensile strength sigma_n^max,(m) (paper: 0.04 kN/cm^2)", Range::greater_than(0));
-  s.real(m + "sigma_t_max", &p.matrix.sigma_t_max, d.matrix.sigma_t_max, "Pa",
+  s.real(m + "sigma_t_max", &p.matrix.sigma_t_max, "Pa",
          "matrix shear strength sigma_t^max,(m) (paper: 0.12 kN/cm^2)", Range::greater_than(0));
-  s.real(m + "G_fn", &p.matrix.G_fn, d.matrix.G_fn, "N/m", "matrix mode-I fracture energy (paper: 4.996e-4 kN/cm)",
+  s.real(m + "G_fn", &p.matrix.G_fn, "N/m", "matrix mode-I fracture energy (paper: 4.996e-4 kN/cm)",
          Range::greater_than(0));
-  s.real(m + "G_ft", &p.matrix.G_ft, d.matrix.G_ft, "N/m", "matrix mode-II fracture energy (paper: 5.988e-3 kN/cm)",
+  s.real(m + "G_ft", &p.matrix.G_ft, "N/m", "matrix mode-II fracture energy (paper: 5.988e-3 kN/cm)",
          Range::greater_than(0));
-  auto ratios = [&](const std::string& cls, ClassRatios& r, const ClassRatios& def, const char* what) {
+  auto ratios = [&](const std::string& cls, ClassRatios& r, const char* what) {
     const std::string k = prefix + ".ratios." + cls + ".";
-    s.real(k + "k_n", &r.k_n, def.k_n, "1", std::string("k_n ratio ") + what + " (Eq. 21)", Range::greater_than(0));
-    s.real(k + "k_t", &r.k_t, def.k_t, "1", std::string("k_t ratio ") + what + " (Eq. 21)", Range::greater_than(0));
-    s.real(k + "sigma_n", &r.sigma_n, def.sigma_n, "1", std::string("sigma_n^max ratio ") + what + " (Eq. 21)",
+    s.real(k + "k_n", &r.k_n, "1", std::string("k_n ratio ") + what + " (Eq. 21)", Range::greater_than(0));
+    s.real(k + "k_t", &r.k_t, "1", std::string("k_t ratio ") + what + " (Eq. 21)", Range::greater_than(0));
+    s.real(k + "sigma_n", &r.sigma_n, "1", std::string("sigma_n^max ratio ") + what + " (Eq. 21)",
            Range::greater_than(0));
-    s.real(k + "sigma_t", &r.sigma_t, def.sigma_t, "1", std::string("sigma_t^max ratio ") + what + " (Eq. 21)",
+    s.real(k + "sigma_t", &r.sigma_t, "1", std::string("sigma_t^max ratio ") + what + " (Eq. 21)",
            Range::greater_than(0));
   };
-  ratios("aggregate", p.aggregate_ratios, d.aggregate_ratios, "(a)/(m)");
-  ratios("interface", p.interface_ratios, d.interface_ratios, "(i)/(m)");
+  ratios("aggregate", p.aggregate_ratios, "(a)/(m)");
+  ratios("interface", p.interface_ratios, "(i)/(m)");
   const std::string g = prefix + ".fracture_energy.";
-  s.real(g + "aggregate.G_fn", &p.G_fn_aggregate, d.G_fn_aggregate, "N/m",
+  s.real(g + "aggregate.G_fn", &p.G_fn_aggregate, "N/m",
          "mode-I fracture energy of class (a); not in the paper, default keeps the matrix's plastic range",
          Range::greater_than(0));
-  s.real(g + "aggregate.G_ft", &p.G_ft_aggregate, d.G_ft_aggregate, "N/m", "mode-II fracture energy of class (a)",
+  s.real(g + "aggregate.G_ft", &p.G_ft_aggregate, "N/m", "mode-II fracture energy of class (a)",
          Range::greater_than(0));
-  s.real(g + "interface.G_fn", &p.G_fn_interface, d.G_fn_interface, "N/m",
+  s.real(g + "interface.G_fn", &p.G_fn_interface, "N/m",
          "mode-I fracture energy of class (i); not in the paper, default keeps the matrix's plastic range",
          Range::greater_than(0));
-  s.real(g + "interface.G_ft", &p.G_ft_interface, d.G_ft_interface, "N/m", "mode-II fracture energy of class (i)",
+  s.real(g + "interface.G_ft", &p.G_ft_interface, "N/m", "mode-II fracture energy of class (i)",
          Range::greater_than(0));
 }
 

@@ -113,9 +113,7 @@ Field& Schema::add(const std::string& key, std::string type, std::string unit, s
   return fields_.back();
 }
 
-void Schema::real(const std::string& key, double* target, double def, std::string unit, std::string doc,
-                  Range range) {
-  *target = def;
+void Schema::real(const std::string& key, double* target, std::string unit, std::string doc, Range range) {
   Field& f = add(key, "real", std::move(unit), std::move(doc));
   const std::string fk = full(key);
   f.assign = [target, range, fk](const YAML::Node& n, const Location& at) {
@@ -124,16 +122,16 @@ void Schema::real(const std::string& key, double* target, double def, std::strin
     *target = v;
   };
   f.value_text = [target] { return format_real(*target); };
+  f.default_text = f.value_text();
 }
 
 void Schema::required_real(const std::string& key, double* target, std::string unit, std::string doc,
                            Range range) {
-  real(key, target, 0.0, std::move(unit), std::move(doc), range);
+  real(key, target, std::move(unit), std::move(doc), range);
   fields_.back().required = true;
 }
 
-void Schema::integer(const std::string& key, long long* target, long long def, std::string doc, Range range) {
-  *target = def;
+void Schema::integer(const std::string& key, long long* target, std::string doc, Range range) {
   Field& f = add(key, "integer", "1", std::move(doc));
   const std::string fk = full(key);
   f.assign = [target, range, fk](const YAML::Node& n, const Location& at) {
@@ -150,10 +148,10 @@ void Schema::integer(const std::string& key, long long* target, long long def, s
     *target = v;
   };
   f.value_text = [target] { return std::to_string(*target); };
+  f.default_text = f.value_text();
 }
 
-void Schema::boolean(const std::string& key, bool* target, bool def, std::string doc) {
-  *target = def;
+void Schema::boolean(const std::string& key, bool* target, std::string doc) {
   Field& f = add(key, "boolean", "", std::move(doc));
   const std::string fk = full(key);
   f.assign = [target, fk](const YAML::Node& n, const Location& at) {
@@ -163,11 +161,10 @@ void Schema::boolean(const std::string& key, bool* target, bool def, std::string
     else throw ConfigError(at, fk, "expected true or false, found '" + s + "'");
   };
   f.value_text = [target] { return std::string(*target ? "true" : "false"); };
+  f.default_text = f.value_text();
 }
 
-void Schema::text(const std::string& key, std::string* target, std::string def, std::string doc,
-                  std::vector<std::string> choices) {
-  *target = std::move(def);
+void Schema::text(const std::string& key, std::string* target, std::string doc, std::vector<std::string> choices) {
   if (!choices.empty()) {
     doc += " (one of:";
     for (const auto& c : choices) doc += " " + c;
@@ -188,10 +185,18 @@ void Schema::text(const std::string& key, std::string* target, std::string def, 
     *target = s;
   };
   f.value_text = [target] { return quote(*target); };
+  f.default_text = f.value_text();
 }
 
-void Schema::path(const std::string& key, std::string* target, std::string def, std::string doc, bool required) {
-  *target = std::move(def);
+void Schema::path(const std::string& key, std::string* target, std::string doc) {
+  path_impl(key, target, std::move(doc), false);
+}
+
+void Schema::required_path(const std::string& key, std::string* target, std::string doc) {
+  path_impl(key, target, std::move(doc), true);
+}
+
+void Schema::path_impl(const std::string& key, std::string* target, std::string doc, bool required) {
   Field& f = add(key, "path", "", std::move(doc));
   f.required = required;
   const std::string fk = full(key);
@@ -208,11 +213,19 @@ void Schema::path(const std::string& key, std::string* target, std::string def, 
     *target = p.lexically_normal().string();
   };
   f.value_text = [target] { return quote(*target); };
+  f.default_text = f.value_text();
 }
 
-void Schema::path_list(const std::string& key, std::vector<std::string>* target, std::vector<std::string> def,
-                       std::string doc, bool required) {
-  *target = std::move(def);
+void Schema::path_list(const std::string& key, std::vector<std::string>* target, std::string doc) {
+  path_list_impl(key, target, std::move(doc), false);
+}
+
+void Schema::required_path_list(const std::string& key, std::vector<std::string>* target, std::string doc) {
+  path_list_impl(key, target, std::move(doc), true);
+}
+
+void Schema::path_list_impl(const std::string& key, std::vector<std::string>* target, std::string doc,
+                            bool required) {
   Field& f = add(key, "path list", "", std::move(doc));
   f.required = required;
   const std::string fk = full(key);
@@ -232,11 +245,11 @@ void Schema::path_list(const std::string& key, std::vector<std::string>* target,
     for (std::size_t i = 0; i < target->size(); ++i) s += (i ? ", " : "") + quote((*target)[i]);
     return s + "]";
   };
+  f.default_text = f.value_text();
 }
 
-void Schema::real_list(const std::string& key, std::vector<double>* target, std::vector<double> def,
-                       std::string unit, std::string doc, Range range) {
-  *target = std::move(def);
+void Schema::real_list(const std::string& key, std::vector<double>* target, std::string unit, std::string doc,
+                       Range range) {
   Field& f = add(key, "real list", std::move(unit), std::move(doc));
   const std::string fk = full(key);
   f.assign = [target, range, fk](const YAML::Node& n, const Location& at) {
@@ -254,6 +267,7 @@ void Schema::real_list(const std::string& key, std::vector<double>* target, std:
     for (std::size_t i = 0; i < target->size(); ++i) s += (i ? ", " : "") + format_real((*target)[i]);
     return s + "]";
   };
+  f.default_text = f.value_text();
 }
 
 const Field* Schema::find(const std::string& key) const {
@@ -503,7 +517,9 @@ void Schema::emit(std::string& out, bool with_docs, int indent, bool example) co
       continue;
     }
     (void)example;
-    out += pad + parts.back() + ": " + (f.required && with_docs ? std::string("~") : f.value_text()) + comment + "\n";
+    // The documented config shows the defaults (the values at declaration), the resolved one the values.
+    const std::string value = !with_docs ? f.value_text() : f.required ? std::string("~") : f.default_text;
+    out += pad + parts.back() + ": " + value + comment + "\n";
   }
 }
 

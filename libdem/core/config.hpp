@@ -1,6 +1,9 @@
 #pragma once
 // A declared configuration schema: each key is declared once with its type,
-// default, unit, meaning and valid range, bound to a field of a C++ struct.
+// unit, meaning and valid range, bound to a field of a C++ struct. The key's
+// default is that field's member initializer: the value the field holds when
+// the key is declared (config structs are default-constructed, then declared),
+// which is what --print-default-config prints and what an unset key keeps.
 // The same table loads YAML (rejecting unknown keys with a suggestion,
 // wrong types and out-of-range values, each with file and line), applies
 // `--set key=value` overrides, prints the documented default config and emits
@@ -47,6 +50,8 @@ struct Field {
   std::function<void(const YAML::Node&, const Location&)> assign;
   // YAML text of the current value (the default before loading).
   std::function<std::string()> value_text;
+  // YAML text of the value at declaration: the default.
+  std::string default_text;
   // For "list" fields: builds the item schemas for n items (binding them to
   // freshly sized storage) and returns them; example() gives one default item.
   std::function<std::vector<std::unique_ptr<Schema>>(std::size_t n)> make_items;
@@ -58,24 +63,24 @@ class Schema {
 public:
   explicit Schema(std::string prefix = "") : prefix_(std::move(prefix)) {}
 
-  void real(const std::string& key, double* target, double def, std::string unit, std::string doc,
-            Range range = Range::none());
+  // Declarations. The bound field's current value is the key's default.
+  void real(const std::string& key, double* target, std::string unit, std::string doc, Range range = Range::none());
+  // A key that has no default: the config must give it.
   void required_real(const std::string& key, double* target, std::string unit, std::string doc,
                      Range range = Range::none());
-  void integer(const std::string& key, long long* target, long long def, std::string doc,
-               Range range = Range::none());
-  void boolean(const std::string& key, bool* target, bool def, std::string doc);
+  void integer(const std::string& key, long long* target, std::string doc, Range range = Range::none());
+  void boolean(const std::string& key, bool* target, std::string doc);
   // A text value; if `choices` is non-empty the value must be one of them.
-  void text(const std::string& key, std::string* target, std::string def, std::string doc,
-            std::vector<std::string> choices = {});
+  void text(const std::string& key, std::string* target, std::string doc, std::vector<std::string> choices = {});
   // A file path; relative paths are resolved against the config file's folder.
-  void path(const std::string& key, std::string* target, std::string def, std::string doc,
-            bool required = false);
+  // An optional path may be empty (none).
+  void path(const std::string& key, std::string* target, std::string doc);
+  void required_path(const std::string& key, std::string* target, std::string doc);
   // A list of file or folder paths, each resolved like path().
-  void path_list(const std::string& key, std::vector<std::string>* target, std::vector<std::string> def,
-                 std::string doc, bool required = false);
-  void real_list(const std::string& key, std::vector<double>* target, std::vector<double> def,
-                 std::string unit, std::string doc, Range range = Range::none());
+  void path_list(const std::string& key, std::vector<std::string>* target, std::string doc);
+  void required_path_list(const std::string& key, std::vector<std::string>* target, std::string doc);
+  void real_list(const std::string& key, std::vector<double>* target, std::string unit, std::string doc,
+                 Range range = Range::none());
 
   // A sequence of maps; `bind(schema, item)` declares the item's keys.
   template <class T>
@@ -104,6 +109,8 @@ public:
 
 private:
   Field& add(const std::string& key, std::string type, std::string unit, std::string doc);
+  void path_impl(const std::string& key, std::string* target, std::string doc, bool required);
+  void path_list_impl(const std::string& key, std::vector<std::string>* target, std::string doc, bool required);
   void load_node(const YAML::Node& root, const std::string& file);
   void load_map(const YAML::Node& map, const std::string& path, const std::string& file);
   void load_map_entry(const YAML::Node& key, const YAML::Node& value, const std::string& path, const std::string& file);
@@ -136,15 +143,19 @@ void Schema::list(const std::string& key, std::vector<T>* target, std::string do
                   std::function<void(Schema&, T&)> bind) {
   Field& f = add(key, "list", "", std::move(doc));
   const std::string fk = full(key);
-  f.make_items = [target, bind, fk](std::size_t n) {
-    target->assign(n, T{});
+  // Item schemas bound to the items of `target` as they are (binding leaves values alone).
+  auto bound = [target, bind, fk]() {
     std::vector<std::unique_ptr<Schema>> items;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < target->size(); ++i) {
       auto s = std::make_unique<Schema>(fk + "[" + std::to_string(i) + "]");
       bind(*s, (*target)[i]);
       items.push_back(std::move(s));
     }
     return items;
+  };
+  f.make_items = [target, bound](std::size_t n) {
+    target->assign(n, T{}); // n default items, to be loaded
+    return bound();
   };
   f.example_item = [bind, fk]() {
     auto holder = std::make_shared<T>();
@@ -153,17 +164,7 @@ void Schema::list(const std::string& key, std::vector<T>* target, std::string do
     s->keepalive_ = holder; // the example value lives as long as its schema
     return s;
   };
-  f.current_items = [target, bind, fk]() {
-    std::vector<std::unique_ptr<Schema>> items;
-    for (std::size_t i = 0; i < target->size(); ++i) {
-      auto s = std::make_unique<Schema>(fk + "[" + std::to_string(i) + "]");
-      T copy = (*target)[i];
-      bind(*s, (*target)[i]);
-      (*target)[i] = copy; // binding resets to defaults; restore the loaded value
-      items.push_back(std::move(s));
-    }
-    return items;
-  };
+  f.current_items = bound;
 }
 
 } // namespace dem::config

@@ -7,138 +7,135 @@ using config::Range;
 namespace {
 
 void declare_dof(config::Schema& s, const std::string& dof, DofRule& r, const char* unit) {
-  s.text(dof + ".mode", &r.mode, "free", "free | fixed | velocity (prescribed velocity history)",
+  s.text(dof + ".mode", &r.mode, "free | fixed | velocity (prescribed velocity history)",
          {"free", "fixed", "velocity"});
-  s.real(dof + ".velocity", &r.velocity, 0.0, unit, "final velocity of a velocity-driven dof");
-  s.real(dof + ".ramp_time", &r.ramp_time, 0.0, "s", "the velocity rises linearly from 0 to its final value over this time",
+  s.real(dof + ".velocity", &r.velocity, unit, "final velocity of a velocity-driven dof");
+  s.real(dof + ".ramp_time", &r.ramp_time, "s", "the velocity rises linearly from 0 to its final value over this time",
          Range::at_least(0));
-  s.real_list(dof + ".history", &r.history, {}, "", "piecewise-linear history t0, v0, t1, v1, ... (s, velocity); "
+  s.real_list(dof + ".history", &r.history, "", "piecewise-linear history t0, v0, t1, v1, ... (s, velocity); "
               "overrides velocity and ramp_time");
 }
 
 void declare_group(config::Schema& s, GroupConfig& g) {
-  s.text("name", &g.name, "group", "name (column prefix in history.csv)");
-  s.text("select", &g.select, "side", "how the particles are chosen", {"ids", "region", "side", "all"});
-  s.real_list("ids", &g.ids, {}, "1", "particle ids, for select: ids (negative: from the end, -1 = the last)");
-  s.real_list("region", &g.region, {}, "m", "xmin, ymin, xmax, ymax: particles whose centre lies inside, for select: region");
-  s.text("side", &g.side, "bottom", "side of the specimen, for select: side", {"top", "bottom", "left", "right"});
-  s.real("side_depth", &g.side_depth, 0.0, "m", "particles with a vertex within this distance of the side (0: touching it)",
+  s.text("name", &g.name, "name (column prefix in history.csv)");
+  s.text("select", &g.select, "how the particles are chosen", {"ids", "region", "side", "all"});
+  s.real_list("ids", &g.ids, "1", "particle ids, for select: ids (negative: from the end, -1 = the last)");
+  s.real_list("region", &g.region, "m", "xmin, ymin, xmax, ymax: particles whose centre lies inside, for select: region");
+  s.text("side", &g.side, "side of the specimen, for select: side", {"top", "bottom", "left", "right"});
+  s.real("side_depth", &g.side_depth, "m", "particles with a vertex within this distance of the side (0: touching it)",
          Range::at_least(0));
   declare_dof(s, "x", g.x, "m/s");
   declare_dof(s, "y", g.y, "m/s");
   declare_dof(s, "rotation", g.rotation, "rad/s");
-  s.real_list("force", &g.force, {0.0, 0.0, 0.0}, "N/m, N/m, N",
+  s.real_list("force", &g.force, "N/m, N/m, N",
               "total external force fx, fy and moment on the group, shared equally by its particles");
-  s.real("force_ramp_time", &g.force_ramp_time, 0.0, "s", "the external force rises linearly from 0 over this time",
+  s.real("force_ramp_time", &g.force_ramp_time, "s", "the external force rises linearly from 0 over this time",
          Range::at_least(0));
 }
 
 } // namespace
 
 void declare_scene_config(config::Schema& s, SceneConfig& c) {
-  s.path("mesh.file", &c.mesh_file, "", "particle-mesh file (.vtp written by dem-mesh)", true);
-  s.real("material.density", &c.density, 2500.0, "kg/m^3", "particle density rho (paper: 2.5 g/cm^3)",
+  s.required_path("mesh.file", &c.mesh_file, "particle-mesh file (.vtp written by dem-mesh)");
+  s.real("material.density", &c.density, "kg/m^3", "particle density rho (paper: 2.5 g/cm^3)",
          Range::greater_than(0));
-  s.real("contact.stiffness", &c.contact_stiffness, 1e9, "Pa", "E_p of Eq. (2) (paper: 100 kN/cm^2 = 1e9 Pa)",
+  s.real("contact.stiffness", &c.contact_stiffness, "Pa", "E_p of Eq. (2) (paper: 100 kN/cm^2 = 1e9 Pa)",
          Range::at_least(0));
-  s.real("contact.damping_normal", &c.damping_normal, 0.0, "1/s", "gamma_n of Eq. (2)", Range::at_least(0));
-  s.real("contact.damping_tangential", &c.damping_tangential, 0.0, "1/s", "gamma_t of Eq. (2)", Range::at_least(0));
-  s.real("contact.friction", &c.friction, 0.0, "1", "Coulomb friction coefficient mu of Eq. (2)", Range::at_least(0));
-  s.text("contact.tangential_model", &c.tangential_model, "viscous",
+  s.real("contact.damping_normal", &c.damping_normal, "1/s", "gamma_n of Eq. (2)", Range::at_least(0));
+  s.real("contact.damping_tangential", &c.damping_tangential, "1/s", "gamma_t of Eq. (2)", Range::at_least(0));
+  s.real("contact.friction", &c.friction, "1", "Coulomb friction coefficient mu of Eq. (2)", Range::at_least(0));
+  s.text("contact.tangential_model", &c.tangential_model,
          "viscous: Eq. (2) as in the paper; spring: Cundall-Strack tangential spring (holds a heap at rest)",
          {"viscous", "spring"});
-  s.real("contact.tangential_stiffness", &c.tangential_stiffness, 0.0, "N/m^2",
+  s.real("contact.tangential_stiffness", &c.tangential_stiffness, "N/m^2",
          "k_s of the Cundall-Strack spring (per unit thickness)", Range::at_least(0));
-  s.boolean("contact.rotation_in_relative_velocity", &c.rotation_in_relative_velocity, false,
+  s.boolean("contact.rotation_in_relative_velocity", &c.rotation_in_relative_velocity,
             "include omega x r in v_rel (the paper neglects it)");
-  s.boolean("contact.tension_cutoff", &c.tension_cutoff, false, "clip an attractive normal force (from damping) to zero");
-  s.real("contact.skin", &c.skin, 0.0, "m", "broad-phase skin (0: a tenth of the mean equivalent diameter)",
+  s.boolean("contact.tension_cutoff", &c.tension_cutoff, "clip an attractive normal force (from damping) to zero");
+  s.real("contact.skin", &c.skin, "m", "broad-phase skin (0: a tenth of the mean equivalent diameter)",
          Range::at_least(0));
-  s.boolean("contact.skip_intact_bonded", &c.skip_intact_bonded, true,
+  s.boolean("contact.skip_intact_bonded", &c.skip_intact_bonded,
             "no contact detection between particles whose bonds are all intact");
-  s.real_list("gravity", &c.gravity, {0.0, 0.0}, "m/s^2", "gravitational acceleration gx, gy");
+  s.real_list("gravity", &c.gravity, "m/s^2", "gravitational acceleration gx, gy");
   // Defaults: the work-precision study of issue 9 (docs/accuracy.md, kDefaultScheme).
-  s.text("integrator.scheme", &c.integrator, kDefaultScheme,
+  s.text("integrator.scheme", &c.integrator,
          "verlet: velocity Verlet (default, docs/accuracy.md); gear6 (the paper's), gear5, gear4: Gear predictor-corrector",
          {"gear6", "gear5", "gear4", "verlet"});
-  s.real("time.dt", &c.dt, 0.0, "s", "time step (0: dt_fraction x the estimated critical step; paper: 5e-7 s)",
+  s.real("time.dt", &c.dt, "s", "time step (0: dt_fraction x the estimated critical step; paper: 5e-7 s)",
          Range::at_least(0));
-  s.real("time.dt_fraction", &c.dt_fraction, kDefaultDtFraction, "1",
+  s.real("time.dt_fraction", &c.dt_fraction, "1",
          "time step as a fraction of the integrator's estimated critical step (a conservative bound: docs/accuracy.md)",
          Range::open(0, 10));
   s.required_real("time.end", &c.end_time, "s", "simulated end time", Range::greater_than(0));
-  s.real("time.assumed_contacts", &c.assumed_contacts, 4.0, "1",
+  s.real("time.assumed_contacts", &c.assumed_contacts, "1",
          "contacts per particle assumed by the critical-step estimate where fewer are present", Range::at_least(0));
-  s.real("stability.energy_factor", &c.energy_factor, 10.0, "1",
+  s.real("stability.energy_factor", &c.energy_factor, "1",
          "stop as unstable when the kinetic energy exceeds this multiple of the energy supplied (or the energy balance is off by a fifth of it)", Range::greater_than(1));
-  s.real("stability.energy_tolerance", &c.energy_tolerance, 0.01, "1",
+  s.real("stability.energy_tolerance", &c.energy_tolerance, "1",
          "flag a run whose energy balance error at the end exceeds this fraction of the energy put in and taken "
          "out (a warning in status.txt and on stderr; 0: off)", Range::at_least(0));
-  s.text("stability.energy_action", &c.energy_action, "warn",
+  s.text("stability.energy_action", &c.energy_action,
          "past stability.energy_tolerance: warn (stderr at the first history row past it, status.txt at the end) or "
          "stop the run there as unstable (exit 6, status.txt, snapshot_last_good.dsnap: for ensembles and "
          "Makefile-driven studies)",
          {"warn", "stop"});
-  s.text("run.regime", &c.regime, "auto",
+  s.text("run.regime", &c.regime,
          "quasi_static: the answer sought is the equilibrium path (particle damping allowed, the quasi-static check "
          "runs); dynamic: inertia is part of the answer (no damping); auto: quasi_static for the uniaxial test, else "
          "dynamic",
          {"auto", "quasi_static", "dynamic"});
-  s.real("damping.local", &c.damping_local, 0.0, "1",
+  s.real("damping.local", &c.damping_local, "1",
          "alpha of Cundall's local non-viscous damping, F = -alpha |F_unbalanced| sign(v) on every free dof "
          "(0: off; quasi-static regime only; docs/time-to-solution.md)",
          Range{0.0, 1.0, false, true});
-  s.real("damping.viscous", &c.damping_viscous, 0.0, "1/s",
+  s.real("damping.viscous", &c.damping_viscous, "1/s",
          "c of mass-proportional viscous damping, F = -c m v on every free dof (0: off; quasi-static regime only; "
          "c dt < 1)",
          Range::at_least(0));
-  s.real("quasi_static.kinetic_limit", &c.quasi_static_kinetic_limit, 0.0, "1",
+  s.real("quasi_static.kinetic_limit", &c.quasi_static_kinetic_limit, "1",
          "fluctuating kinetic energy over the stored elastic energy (bonds and contacts) above which a quasi-static "
          "run has left its regime, checked at every history row past the loading ramp while the specimen is loaded "
          "(uniaxial test: stress within 5 % of its running peak); 0: off (docs/time-to-solution.md: the §5 "
          "compression's own breaking bursts reach 0.02 at the peak at any rate)",
          Range::at_least(0));
-  s.text("quasi_static.action", &c.quasi_static_action, "warn",
+  s.text("quasi_static.action", &c.quasi_static_action,
          "past quasi_static.kinetic_limit: warn (stderr at the first such row, status.txt at the end) or stop the "
          "run there as unstable (exit 6)",
          {"warn", "stop"});
-  s.text("loading.rate_control", &c.rate_control, "off",
+  s.text("loading.rate_control", &c.rate_control,
          "adaptive loading rate: off (the velocity histories as written), or kinetic_share: every prescribed history "
          "runs up to loading.max_factor times faster while the kinetic share stays near loading.kinetic_target "
          "(quasi-static regime only; docs/time-to-solution.md)",
          {"off", "kinetic_share"});
-  s.real("loading.max_factor", &c.load_rate.max_factor, 10.0, "1",
+  s.real("loading.max_factor", &c.load_rate.max_factor, "1",
          "largest rate factor r of the controller (r = 1: the written history)", Range::between(1, 1000));
-  s.real("loading.kinetic_target", &c.load_rate.kinetic_target, 1.0e-3, "1",
+  s.real("loading.kinetic_target", &c.load_rate.kinetic_target, "1",
          "kinetic energy over stored elastic energy that the controller aims at", Range::open(0, 1));
-  s.integer("loading.control_interval", &c.load_rate.interval, 100, "steps between control points",
+  s.integer("loading.control_interval", &c.load_rate.interval, "steps between control points",
             Range::between(1, 1000000));
-  s.real("loading.max_change", &c.load_rate.max_change, 1.2, "1",
+  s.real("loading.max_change", &c.load_rate.max_change, "1",
          "largest factor by which r grows per control interval (it may fall by its square)", Range{1.0, 4.0, true, false});
-  s.boolean("loading.slow_on_breakage", &c.load_rate.slow_on_breakage, true,
+  s.boolean("loading.slow_on_breakage", &c.load_rate.slow_on_breakage,
             "a control interval in which a bond detached slows the loading down like a kinetic share far above target");
-  s.real("stop.kinetic_energy_below", &c.stop_kinetic_energy, 0.0, "J/m",
+  s.real("stop.kinetic_energy_below", &c.stop_kinetic_energy, "J/m",
          "stop early once the kinetic energy falls below this (0: off)", Range::at_least(0));
-  s.real("stop.min_time", &c.stop_min_time, 0.0, "s", "earliest time for the kinetic-energy stop", Range::at_least(0));
-  s.path("output.run_dir", &c.run_dir, "", "run directory (refused if it exists, unless --force)", true);
-  s.integer("output.history_every", &c.history_every, 100, "steps between rows of history.csv", Range::at_least(1));
-  s.integer("output.snapshot_every", &c.snapshot_every, 0, "steps between snapshots (0: only the final state)",
+  s.real("stop.min_time", &c.stop_min_time, "s", "earliest time for the kinetic-energy stop", Range::at_least(0));
+  s.required_path("output.run_dir", &c.run_dir, "run directory (refused if it exists, unless --force)");
+  s.integer("output.history_every", &c.history_every, "steps between rows of history.csv", Range::at_least(1));
+  s.integer("output.snapshot_every", &c.snapshot_every, "steps between snapshots (0: only the final state)",
             Range::at_least(0));
-  s.integer("output.checkpoint_every", &c.checkpoint_every, 0,
+  s.integer("output.checkpoint_every", &c.checkpoint_every,
             "steps between checkpoints for --restart (0: off; SIGINT/SIGTERM always write one)", Range::at_least(0));
-  s.real("output.checkpoint_interval", &c.checkpoint_interval, 600.0, "s",
+  s.real("output.checkpoint_interval", &c.checkpoint_interval, "s",
          "wall time between checkpoints (0: off); a finished run removes its checkpoint", Range::at_least(0));
-  s.boolean("output.profile", &c.profile, false,
+  s.boolean("output.profile", &c.profile,
             "write profile.csv: the cumulative seconds of each step stage at every history row (a wall-clock "
             "diagnostic for the per-phase cost, docs/time-to-solution.md; not reproducible, restarts empty)");
-  s.boolean("output.progress", &c.progress, true, "progress line with ETA on stderr (only if it is a terminal)");
-  // One thread by default: studies run many scenes side by side (make -j N),
-  // and on a machine shared with other jobs OpenMP's busy waiting made two
-  // threads 5-8x slower than one (docs/performance.md, Threads).
-  s.integer("run.threads", &c.threads, 1,
+  s.boolean("output.progress", &c.progress, "progress line with ETA on stderr (only if it is a terminal)");
+  s.integer("run.threads", &c.threads,
             "OpenMP threads (0: all cores; set OMP_WAIT_POLICY=passive on a shared machine); results do not depend on it",
             Range::at_least(0));
-  s.integer("run.seed", &c.seed, 1, "random seed (bond-strength scatter)", Range::at_least(0));
+  s.integer("run.seed", &c.seed, "random seed (bond-strength scatter)", Range::at_least(0));
   s.list<GroupConfig>("groups", &c.groups, "particle groups: fixed, velocity-driven or loaded (boundary conditions)",
                       declare_group);
   declare_bond_config(s, c.bonds);

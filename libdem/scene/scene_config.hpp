@@ -65,7 +65,10 @@ struct SceneConfig {
   double checkpoint_interval = 600.0;  // s of wall time between checkpoints, 0 = off
   bool progress = true;
   bool profile = false;                // profile.csv: the stage timings at every history row (wall clock)
-  long long threads = 0;
+  // One thread by default: studies run many scenes side by side (make -j N),
+  // and on a machine shared with other jobs OpenMP's busy waiting made two
+  // threads 5-8x slower than one (docs/performance.md, Threads). 0: all cores.
+  long long threads = 1;
   long long seed = 1;
   std::vector<GroupConfig> groups;
   BondConfig bonds;

@@ -12,52 +12,52 @@ namespace dem {
 using config::Range;
 
 void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c) {
-  s.boolean("uniaxial.enabled", &c.enabled, false,
+  s.boolean("uniaxial.enabled", &c.enabled,
             "uniaxial tension/compression test of a plate (paper §4.4): adds the groups 'bottom' and 'top' and the "
             "strain, stress and gauge columns of history.csv");
-  s.text("uniaxial.load", &c.load, "tension", "direction of the load", {"tension", "compression"});
-  s.text("uniaxial.drive", &c.drive, "symmetric",
+  s.text("uniaxial.load", &c.load, "direction of the load", {"tension", "compression"});
+  s.text("uniaxial.drive", &c.drive,
          "symmetric: top and bottom rows move apart/together at half the velocity each; one_sided: the top row moves, "
          "the bottom row is held in y",
          {"symmetric", "one_sided"});
-  s.text("uniaxial.platen", &c.platen, "unrestricted",
+  s.text("uniaxial.platen", &c.platen,
          "unrestricted: boundary particles free sideways and in rotation (teflon/brush platens); restricted: sideways "
          "motion and rotation fixed (high-friction platens); friction: in between, Coulomb friction "
          "uniaxial.platen_friction of the platen on each boundary particle (rotation free)",
          {"unrestricted", "restricted", "friction"});
-  s.text("uniaxial.platen_rotation", &c.platen_rotation, "fixed",
+  s.text("uniaxial.platen_rotation", &c.platen_rotation,
          "fixed: each boundary row moves as a whole without turning (the paper's strain-driven rows: non-rotating "
          "platens); free: hinged platens that turn freely about the row's mass centre, so they transmit no moment "
          "(history.csv gains rotation_top, rotation_bottom); needs platen restricted (glued: the row's particles turn with "
          "the platen)",
          {"fixed", "free"});
-  s.real("uniaxial.platen_friction", &c.platen_friction, 0.0, "1",
+  s.real("uniaxial.platen_friction", &c.platen_friction, "1",
          "platen = friction: Coulomb coefficient mu between platen and boundary particles, |F_x| <= mu |N| with N the "
          "platen's normal force on the particle (0: unrestricted, large: restricted)",
          Range::at_least(0));
-  s.real("uniaxial.platen_stiffness", &c.platen_stiffness, 1.0e11, "N/m^2",
+  s.real("uniaxial.platen_stiffness", &c.platen_stiffness, "N/m^2",
          "platen = friction: stick stiffness of the platen per unit particle diameter (k_s = this x d), much stiffer "
          "than a bond so that sticking holds the particle nearly as a restricted platen does",
          Range::greater_than(0));
-  s.real("uniaxial.strain_rate", &c.strain_rate, 0.0, "1/s",
+  s.real("uniaxial.strain_rate", &c.strain_rate, "1/s",
          "final nominal strain rate (magnitude); the row velocity is this times the specimen height",
          Range::at_least(0));
-  s.real("uniaxial.ramp_time", &c.ramp_time, 0.0, "s",
+  s.real("uniaxial.ramp_time", &c.ramp_time, "s",
          "the row velocity rises linearly from 0 to its final value over this time (paper's ref. [33])",
          Range::at_least(0));
-  s.real("uniaxial.row_depth", &c.row_depth, 0.0, "m",
+  s.real("uniaxial.row_depth", &c.row_depth, "m",
          "boundary row: particles with a vertex within this distance of the top/bottom side (0: touching it)",
          Range::at_least(0));
-  s.real("uniaxial.stop_strain", &c.stop_strain, 0.0, "1",
+  s.real("uniaxial.stop_strain", &c.stop_strain, "1",
          "stop at this nominal strain (positive in tension, negative in compression; 0: off)");
-  s.real("uniaxial.stop_stress_fraction", &c.stop_stress_fraction, 0.0, "1",
+  s.real("uniaxial.stop_stress_fraction", &c.stop_stress_fraction, "1",
          "stop once the stress has fallen below this fraction of its peak after the peak (0: off)",
          Range{0.0, 1.0, false, true});
-  s.real("uniaxial.gauge_length", &c.gauge_length, 0.05, "m", "virtual extensometer length l_me (paper: 5 cm)",
+  s.real("uniaxial.gauge_length", &c.gauge_length, "m", "virtual extensometer length l_me (paper: 5 cm)",
          Range::greater_than(0));
-  s.real("uniaxial.gauge_spacing", &c.gauge_spacing, 0.0, "m",
+  s.real("uniaxial.gauge_spacing", &c.gauge_spacing, "m",
          "distance between the starts of successive gauges (0: a quarter of the gauge length)", Range::at_least(0));
-  s.integer("uniaxial.gauge_columns", &c.gauge_columns, 0,
+  s.integer("uniaxial.gauge_columns", &c.gauge_columns,
             "the gauges are also recorded in this many equal columns across the width (col<c>_gauge_<k>), so that an "
             "inclined crack is held column by column; 0: round(width / gauge_length), 1: full-width gauges only",
             Range::at_least(0));

@@ -42,7 +42,7 @@ struct DofRule {
 
 // A group as written in the scene config (`groups:` list item).
 struct GroupConfig {
-  std::string name;
+  std::string name = "group";
   std::string select = "side";     // ids | region | side | all
   std::vector<double> ids;         // particle ids (integers)
   std::vector<double> region;      // xmin, ymin, xmax, ymax: centres inside

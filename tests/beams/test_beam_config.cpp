@@ -34,8 +34,8 @@ TEST_CASE("configs/materials/beam-default.yaml loads and states the defaults", "
   BeamConfig c;
   declare_beam_config(s, c);
   // The file also holds `bonds.model`, declared by the scene schema; declare it here too.
-  std::string model;
-  s.text("bonds.model", &model, "none", "bond model", {"none", "interface", "beam"});
+  std::string model = "none";
+  s.text("bonds.model", &model, "bond model", {"none", "interface", "beam"});
   s.load_file(std::string(DEM_SOURCE_DIR) + "/configs/materials/beam-default.yaml", {});
   const BeamConfig def;
   CHECK(model == "beam");

@@ -9,27 +9,28 @@ using dem::config::Range;
 using dem::config::Schema;
 
 namespace {
+// The defaults are the member initializers.
 struct Item {
-  std::string name;
-  double value = 0;
+  std::string name = "a";
+  double value = 1.5;
 };
 struct Demo {
-  double width = 0;
-  long long count = 0;
+  double width = 0.4;
+  long long count = 10;
   bool flag = false;
-  std::string mode;
-  std::vector<double> list;
+  std::string mode = "fast";
+  std::vector<double> list{1.0, 2.0};
   std::vector<Item> items;
 };
 void declare(Schema& s, Demo& d) {
-  s.real("domain.width", &d.width, 0.4, "m", "specimen width", Range::greater_than(0));
-  s.integer("count", &d.count, 10, "particle count", Range::at_least(1));
-  s.boolean("flag", &d.flag, false, "a switch");
-  s.text("mode", &d.mode, "fast", "run mode", {"fast", "slow"});
-  s.real_list("list", &d.list, {1.0, 2.0}, "m", "some lengths");
+  s.real("domain.width", &d.width, "m", "specimen width", Range::greater_than(0));
+  s.integer("count", &d.count, "particle count", Range::at_least(1));
+  s.boolean("flag", &d.flag, "a switch");
+  s.text("mode", &d.mode, "run mode", {"fast", "slow"});
+  s.real_list("list", &d.list, "m", "some lengths");
   s.list<Item>("items", &d.items, "named values", [](Schema& is, Item& it) {
-    is.text("name", &it.name, "a", "item name");
-    is.real("value", &it.value, 1.5, "Pa", "item value", Range::at_least(0));
+    is.text("name", &it.name, "item name");
+    is.real("value", &it.value, "Pa", "item value", Range::at_least(0));
   });
 }
 std::string error_of(const std::string& yaml, std::vector<std::string> sets = {}) {
@@ -58,6 +59,23 @@ TEST_CASE("config: defaults apply and values load", "[core][config]") {
   CHECK(d.items[0].name == "x");
   CHECK(d.items[0].value == 3.0);
   CHECK(s.where("count").line == 3);
+}
+
+TEST_CASE("config: the default is the field's value at declaration, and declaring sets nothing", "[core][config]") {
+  Demo d;
+  d.width = 0.3; // another default than the member initializer
+  Schema s;
+  declare(s, d);
+  CHECK(d.width == 0.3);
+  CHECK(d.mode == "fast");
+  CHECK(s.print_defaults().find("  width: 0.3  # [m] specimen width\n") != std::string::npos);
+  s.load_text("domain:\n  width: 0.25\nitems:\n  - value: 3\n", "t.yaml");
+  // The documented defaults stay those of the declaration; the resolved config has the values.
+  CHECK(s.print_defaults().find("  width: 0.3  #") != std::string::npos);
+  CHECK(s.resolved_yaml().find("  width: 0.25\n") != std::string::npos);
+  REQUIRE(d.items.size() == 1);
+  CHECK(d.items[0].name == "a"); // an item key left out keeps the item's member initializer
+  CHECK(s.resolved_yaml().find("  - name: \"a\"\n    value: 3.0\n") != std::string::npos);
 }
 
 TEST_CASE("config: errors name file, line and key", "[core][config]") {
@@ -135,15 +153,15 @@ TEST_CASE("config: an empty optional path means none, an empty required path is 
   // default must load back (issue 26 §6).
   std::string optional = "x.yaml", required;
   Schema s;
-  s.path("summary", &optional, "", "optional output");
-  s.path("mesh", &required, "", "required input", true);
+  s.path("summary", &optional, "optional output");
+  s.required_path("mesh", &required, "required input");
   s.load_text("summary: \"\"\nmesh: m.vtp\n", "t.yaml", {});
   CHECK(optional.empty());
   CHECK(required == "m.vtp");
   std::string a, b;
   Schema t;
-  t.path("summary", &a, "", "optional output");
-  t.path("mesh", &b, "", "required input", true);
+  t.path("summary", &a, "optional output");
+  t.required_path("mesh", &b, "required input");
   try {
     t.load_text("mesh: \"\"\n", "t.yaml", {});
     FAIL("an empty required path was accepted");

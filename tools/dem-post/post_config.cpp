@@ -7,34 +7,33 @@ namespace dem::post {
 using config::Range;
 
 void declare_post_config(config::Schema& s, PostConfig& c) {
-  s.path_list("runs", &c.runs, {}, "run directories written by dem-solve (several: an ensemble of one specimen type)",
-              true);
-  s.path("output_dir", &c.output_dir, "", "folder for the ParaView series, curves and figures", true);
-  s.boolean("vtk.enabled", &c.vtk, true, "write the ParaView time series (.vtp per snapshot and a .pvd index)");
-  s.integer("vtk.every", &c.vtk_every, 1, "write every k-th snapshot (the final state is always written)",
+  s.required_path_list("runs", &c.runs, "run directories written by dem-solve (several: an ensemble of one specimen type)");
+  s.required_path("output_dir", &c.output_dir, "folder for the ParaView series, curves and figures");
+  s.boolean("vtk.enabled", &c.vtk, "write the ParaView time series (.vtp per snapshot and a .pvd index)");
+  s.integer("vtk.every", &c.vtk_every, "write every k-th snapshot (the final state is always written)",
             Range::at_least(1));
-  s.boolean("vtk.contacts", &c.vtk_contacts, true, "include the contact network with normal forces");
-  s.boolean("curves.enabled", &c.curves, true, "write stress–strain and stress–crack-width curves as CSV");
-  s.integer("curves.ensemble_samples", &c.ensemble_samples, 200,
+  s.boolean("vtk.contacts", &c.vtk_contacts, "include the contact network with normal forces");
+  s.boolean("curves.enabled", &c.curves, "write stress–strain and stress–crack-width curves as CSV");
+  s.integer("curves.ensemble_samples", &c.ensemble_samples,
             "common abscissae of the ensemble mean curve (paper's <sim*i>)", Range::at_least(2));
-  s.text("curves.gauge", &c.gauge, "auto",
+  s.text("curves.gauge", &c.gauge,
          "extensometer gauge for the crack width: auto (the gauge that holds the crack) or a gauge index");
-  s.text("curves.crack_width", &c.crack_width, "gauge",
+  s.text("curves.crack_width", &c.crack_width,
          "crack width from a gauge of length l_me (paper §4.4.1) or from the top and bottom rows (§5.2.2)",
          {"gauge", "rows"});
-  s.boolean("figures.enabled", &c.figures, true, "draw PNG figures with matplotlib");
-  s.path("figures.python", &c.python, "/usr/bin/python3", "Python interpreter that has Debian's python3-matplotlib");
-  s.boolean("figures.hordijk", &c.hordijk, false, "draw Hordijk's softening curve on the normalised stress–Δw figure");
-  s.real("figures.hordijk_fracture_energy", &c.hordijk_fracture_energy, 0.0, "N/m",
+  s.boolean("figures.enabled", &c.figures, "draw PNG figures with matplotlib");
+  s.path("figures.python", &c.python, "Python interpreter that has Debian's python3-matplotlib");
+  s.boolean("figures.hordijk", &c.hordijk, "draw Hordijk's softening curve on the normalised stress–Δw figure");
+  s.real("figures.hordijk_fracture_energy", &c.hordijk_fracture_energy, "N/m",
          "G_F for Hordijk's w_c = 5.136 G_F/f_t; 0 = area under the simulated stress–Δw curve", Range::at_least(0));
-  s.real("figures.hordijk_tensile_strength", &c.hordijk_tensile_strength, 0.0, "Pa",
+  s.real("figures.hordijk_tensile_strength", &c.hordijk_tensile_strength, "Pa",
          "f_t for Hordijk's curve; 0 = the simulated peak stress", Range::at_least(0));
-  s.path("figures.experiment_table", &c.experiment_table, "",
+  s.path("figures.experiment_table", &c.experiment_table,
          "CSV of experimental points (columns x,y in the figure's units) drawn over the simulation");
-  s.text("figures.experiment_label", &c.experiment_label, "experiment", "legend label of the experimental points");
-  s.text("figures.experiment_axes", &c.experiment_axes, "stress_strain", "figure that the experimental points belong to",
+  s.text("figures.experiment_label", &c.experiment_label, "legend label of the experimental points");
+  s.text("figures.experiment_axes", &c.experiment_axes, "figure that the experimental points belong to",
          {"stress_strain", "stress_dw", "normalised_stress_dw", "normalised_stress_strain"});
-  s.integer("crack_map.snapshot", &c.crack_map_snapshot, -1,
+  s.integer("crack_map.snapshot", &c.crack_map_snapshot,
             "snapshot index (in the run's snapshot list) for the crack-map picture; -1 = final state",
             Range::at_least(-1));
 }

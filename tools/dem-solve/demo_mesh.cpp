@@ -28,20 +28,20 @@ int main(int argc, char** argv) {
     using dem::config::Range;
     DemoMeshConfig c;
     dem::config::Schema s;
-    s.text("kind", &c.kind, "settle",
+    s.text("kind", &c.kind,
            "settle: random polygons above a box; dense: jittered quadrilaterals; voronoi: shrunk Voronoi cells "
            "(dense and voronoi: with platens)",
            {"settle", "dense", "voronoi"});
-    s.integer("count_x", &c.count_x, 10, "particles per row", Range::between(1, 100000));
-    s.integer("count_y", &c.count_y, 10, "rows", Range::between(1, 100000));
-    s.real("size", &c.size, 0.01, "m", "particle size (pitch)", Range::greater_than(0));
-    s.real("jitter", &c.jitter, 0.2, "1", "dense: grid-point jitter as a fraction of the pitch", Range::between(0, 0.3));
-    s.real("gap", &c.gap, 0.01, "1", "dense, voronoi: each cell shrunk by this fraction about its centroid",
+    s.integer("count_x", &c.count_x, "particles per row", Range::between(1, 100000));
+    s.integer("count_y", &c.count_y, "rows", Range::between(1, 100000));
+    s.real("size", &c.size, "m", "particle size (pitch)", Range::greater_than(0));
+    s.real("jitter", &c.jitter, "1", "dense: grid-point jitter as a fraction of the pitch", Range::between(0, 0.3));
+    s.real("gap", &c.gap, "1", "dense, voronoi: each cell shrunk by this fraction about its centroid",
            Range::open(0, 0.5));
-    s.boolean("platens", &c.platens, true,
+    s.boolean("platens", &c.platens,
               "dense, voronoi: add bottom, top, left and right platens as the last four particles");
-    s.integer("seed", &c.seed, 1, "random seed", Range::at_least(0));
-    s.path("output.file", &c.output, "", "particle-mesh file to write (.vtp)", true);
+    s.integer("seed", &c.seed, "random seed", Range::at_least(0));
+    s.required_path("output.file", &c.output, "particle-mesh file to write (.vtp)");
     const dem::ToolInfo info{"dem-demo-mesh", "Writes the hand-built particle meshes of the example scenes.", ""};
     dem::CommandLine cl;
     if (!dem::parse_command_line(argc, argv, info, s, cl)) return 0;
