@@ -13,7 +13,7 @@ PACKAGES=(
   libyaml-cpp-dev
   catch2
   libpng-dev
-  python3-matplotlib python3-numpy python3-yaml
+  python3-matplotlib python3-numpy python3-yaml python3-pytest
 )
 
 missing=()

@@ -73,6 +73,15 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
   add_subdirectory(studies)
 endif()
 
+# The Python analysis package (python/dem2d): pytest with Debian's interpreter, if it has pytest.
+set(DEM_PYTHON /usr/bin/python3)
+execute_process(COMMAND ${DEM_PYTHON} -c "import pytest" RESULT_VARIABLE dem_no_pytest OUTPUT_QUIET ERROR_QUIET)
+if(dem_no_pytest EQUAL 0)
+  add_subdirectory(python)
+else()
+  message(STATUS "python tests: ${DEM_PYTHON} without pytest (python3-pytest), skipped")
+endif()
+
 # The main job's pipeline, stage by stage (CTest fixtures).
 if(TARGET dem-mesh AND TARGET dem-microstructure AND TARGET dem-solve AND TARGET dem-post)
   add_subdirectory(pipeline)

@@ -39,10 +39,8 @@ foreach(t tension_size compression_platens micro_compression micro_tension beams
   set_tests_properties(studies:quick:${t} PROPERTIES FIXTURES_REQUIRED studies_quick LABELS "studies")
 endforeach()
 
-# The report's statistics (the interval of a coefficient of variation, issue 6).
-add_test(NAME studies:report:statistics
-         COMMAND ${DEM_STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py ${PROJECT_SOURCE_DIR})
-set_tests_properties(studies:report:statistics PROPERTIES LABELS "studies")
+# (The report's statistics, the interval of a coefficient of variation of issue 6, are tested with
+# the package that holds them: tests/python/test_statistics.py, label "python".)
 # The optional study of seven more seeds (not in the default STUDIES): its description generates.
 add_test(NAME studies:gen:micro_compression_more_seeds
          COMMAND ${DEM_STUDY_PYTHON} ${studies_dir}/scripts/gen.py --root ${PROJECT_SOURCE_DIR}

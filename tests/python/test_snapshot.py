@@ -1,0 +1,58 @@
+"""The snapshot reader on a file written here byte by byte (docs/solver.md, "Snapshot format")."""
+import struct
+
+import pytest
+
+from dem2d import snapshot
+
+
+def record(name, kind, values):
+    code = {1: "d", 2: "q", 3: "i"}.get(kind)
+    payload = values if kind == 4 else struct.pack("<%d%s" % (len(values), code), *values)
+    return struct.pack("<H", len(name)) + name.encode() + struct.pack("<BQ", kind, len(values)) + payload
+
+
+def snapshot_bytes(records, version=1):
+    body = b"DEM2DSNP" + struct.pack("<II", version, len(records)) + b"".join(records)
+    return body + struct.pack("<Q", snapshot.fnv1a64(body))
+
+
+RECORDS = [record("format", 4, b"dem2d-snapshot"), record("step", 2, [42]), record("mass", 1, [1.5, 2.5]),
+           record("phase", 3, [1, -2])]
+
+
+def write(tmp_path, data):
+    p = tmp_path / "s.dsnap"
+    p.write_bytes(data)
+    return str(p)
+
+
+def test_fnv1a64_reference_values():
+    assert snapshot.fnv1a64(b"") == 0xcbf29ce484222325  # the offset basis
+    assert snapshot.fnv1a64(b"a") == 0xaf63dc4c8601ec8c  # FNV's published test vector
+
+
+def test_records_by_type(tmp_path):
+    s = snapshot.read_snapshot(write(tmp_path, snapshot_bytes(RECORDS)))
+    assert s == {"format": b"dem2d-snapshot", "step": [42], "mass": [1.5, 2.5], "phase": [1, -2]}
+    assert snapshot.text(s, "format") == "dem2d-snapshot"
+    assert snapshot.particle_count(s) == 2
+
+
+def test_a_flipped_byte_fails_the_checksum(tmp_path):
+    data = bytearray(snapshot_bytes(RECORDS))
+    data[-12] ^= 1  # inside the last payload
+    path = write(tmp_path, bytes(data))
+    with pytest.raises(snapshot.SnapshotError, match="checksum"):
+        snapshot.read_snapshot(path)
+    assert snapshot.read_snapshot(path, verify_checksum=False)["phase"] != [1, -2]
+
+
+def test_refused_files(tmp_path):
+    with pytest.raises(snapshot.SnapshotError, match="not a dem2d snapshot"):
+        snapshot.read_snapshot(write(tmp_path, b"PK\x03\x04" + bytes(30)))
+    with pytest.raises(snapshot.SnapshotError, match="version 2"):
+        snapshot.read_snapshot(write(tmp_path, snapshot_bytes(RECORDS, version=2)))
+    too_long = record("mass", 1, [1.0])[:-8] + b""  # claims one f64, carries none
+    with pytest.raises(snapshot.SnapshotError, match="longer than the file"):
+        snapshot.read_snapshot(write(tmp_path, snapshot_bytes([too_long])), verify_checksum=False)
