@@ -3,7 +3,8 @@
 # top row pulled at 0.05 m/s (strain rate 0.5 1/s) after a 0.5 ms ramp.
 #   build/perf/bin/dem-mesh --config configs/mesh/plate_40x40.yaml --set domain.width=0.10 \
 #       --set domain.height=0.10 --set output.file=out/perf/plate_10x10.vtp --force
-#   /usr/bin/python3 bench/perf/work_precision.py
+# Its sweep script was retired (issue 21) for bench/accuracy/work_precision.py, which runs the
+# full-size scenes; the session-1 results stay in work_precision.{csv,png} (docs/performance.md §4).
 mesh:
   file: ../../out/perf/plate_10x10.vtp
 material:

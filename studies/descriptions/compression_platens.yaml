@@ -3,7 +3,7 @@
 # configs/tests/compression_40x40_*.yaml of issue 5, which now carry the paper's μ = 0
 # themselves (§4.4.1: "viscous damping and friction are set to zero"; §4.4.2: the same
 # parameter set); the explicit setting below only restates it. The platen friction in
-# between (compression_40x40_friction.yaml) is run by studies/uniaxial/run_study.sh.
+# between (compression_40x40_friction.yaml) is a run of the optional study uniaxial_checks.
 # Quick variant: 20 × 20 cm², half the gauge, 10 × the strain rate.
 study: compression_platens
 title: "§4.4.2 Compression, unrestricted vs restricted platens (Fig. 8)"

@@ -48,6 +48,12 @@ add_test(NAME studies:gen:micro_compression_more_seeds
                  ${studies_dir}/descriptions/micro_compression.yaml
                  ${studies_dir}/descriptions/micro_compression_more_seeds.yaml)
 set_tests_properties(studies:gen:micro_compression_more_seeds PROPERTIES LABELS "studies")
+# The optional scene checks (half the strain rate, platen friction; docs/uniaxial.md): they generate.
+add_test(NAME studies:gen:uniaxial_checks
+         COMMAND ${DEM_STUDY_PYTHON} ${studies_dir}/scripts/gen.py --root ${PROJECT_SOURCE_DIR}
+                 --out ${CMAKE_BINARY_DIR}/studies-uniaxial-checks --variant full
+                 ${studies_dir}/descriptions/uniaxial_checks.yaml)
+set_tests_properties(studies:gen:uniaxial_checks PROPERTIES LABELS "studies")
 
 # 3. The Makefile: the full studies' dry run lists the expected runs; changing one
 #    config reruns only its dependants (needs the up-to-date quick tree).
