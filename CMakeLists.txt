@@ -51,6 +51,7 @@ enable_testing()
 add_subdirectory(libdem)
 add_subdirectory(libmesh)
 add_subdirectory(tools)
+add_subdirectory(python) # the analysis package: install rules only
 if(DEM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -16,43 +16,40 @@ or a crack map
      "segments": "cracks.txt",  # lines: x1 y1 x2 y2 (eliminated interfaces)
      "provenance": ...}
 The PNG is written to a temporary name and renamed, like every output.
+
+dem-post finds this script installed next to it (<prefix>/share/dem2d/dem_plot.py) or in the source
+tree (tools/dem-post/); the script finds the dem2d package in the source tree (python/), in the
+installed <prefix>/lib/python3/dist-packages, or on Python's own path.
 """
-import csv
+import argparse
 import json
 import os
 import sys
 
-import matplotlib
+_HERE = os.path.dirname(os.path.abspath(__file__))
+for _candidate in (os.path.join(_HERE, "..", "..", "python"),  # the source tree: tools/dem-post/
+                   os.path.join(_HERE, "..", "..", "lib", "python3", "dist-packages")):  # <prefix>/share/dem2d/
+    if os.path.isdir(os.path.join(_candidate, "dem2d")):
+        sys.path.insert(0, _candidate)
+        break
+from dem2d.figures import pyplot, save_png  # noqa: E402
+from dem2d.history import read_history  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = pyplot()
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
 
-def read_columns(path):
-    with open(path, newline="") as f:
-        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
-    header = [h.split(" [")[0] for h in rows[0]]
-    cols = {h: [] for h in header}
-    for r in rows[1:]:
-        for h, v in zip(header, r):
-            cols[h].append(float(v))
-    return cols
-
-
 def save(fig, output, provenance):
+    """The figure with its provenance in small print, written atomically (dpi 150)."""
     if provenance:
         fig.text(0.99, 0.005, provenance, ha="right", va="bottom", fontsize=5, color="0.5")
-    tmp = output + ".tmp.png"
-    fig.savefig(tmp, dpi=150, metadata={"Software": provenance or "dem-post"})
-    plt.close(fig)
-    os.replace(tmp, output)
+    save_png(fig, output, dpi=150, metadata={"Software": provenance or "dem-post"})
 
 
 def curves(spec):
     fig, ax = plt.subplots(figsize=(6.0, 4.2))
     for s in spec["series"]:
-        c = read_columns(s["file"])
+        c = read_history(s["file"])
         x, y = c[s["x"]], c[s["y"]]
         if "band" in s:
             lo, hi = c[s["band"][0]], c[s["band"][1]]
@@ -107,9 +104,9 @@ def crack_map(spec):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: dem_plot.py SPEC.json")
-    with open(sys.argv[1]) as f:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("spec", help="the JSON plot specification dem-post wrote")
+    with open(ap.parse_args().spec, encoding="utf-8") as f:
         spec = json.load(f)
     {"curves": curves, "crack_map": crack_map}[spec["kind"]](spec)
 

@@ -156,8 +156,17 @@ csv::Table band_table(const curves::Band& b, const std::string& xname, const Pro
   return t;
 }
 
+// dem_plot.py where installed (<prefix>/bin/dem-post -> <prefix>/share/dem2d/), else the source tree's.
+std::string plot_script() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path installed = exe.parent_path().parent_path() / DEM_POST_SCRIPT_INSTALL_DIR / "dem_plot.py";
+  if (!ec && fs::is_regular_file(installed, ec)) return installed.string();
+  return std::string(DEM_POST_SCRIPT_DIR) + "/dem_plot.py";
+}
+
 void run_python(const PostConfig& cfg, const std::string& spec_path) {
-  const std::string script = std::string(DEM_POST_SCRIPT_DIR) + "/dem_plot.py";
+  const std::string script = plot_script();
   const pid_t pid = ::fork();
   if (pid < 0) throw Error(ExitCode::io_failure, "cannot start " + cfg.python);
   if (pid == 0) {

@@ -5,57 +5,25 @@ by their rotation; a shear band shows as a zone of rotated particles.
 Usage: /usr/bin/python3 tools/dem-solve/plot_snapshot.py RUN/final.dsnap out.png
 (matplotlib from Debian; the pyenv python3 on PATH does not see it).
 """
-import array
+import argparse
 import math
-import struct
+import os
 import sys
 
-TYPES = {1: ("d", 8), 2: ("q", 8), 3: ("i", 4), 4: (None, 1)}
-
-
-def fnv1a(data):
-    h = 0xcbf29ce484222325
-    for b in data:
-        h = ((h ^ b) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
-    return h
-
-
-def read_snapshot(path):
-    """Returns {name: list or str}; raises ValueError on a malformed file."""
-    data = open(path, "rb").read()
-    if len(data) < 24 or data[:8] != b"DEM2DSNP":
-        raise ValueError(f"{path}: not a dem2d snapshot")
-    version, count = struct.unpack_from("<II", data, 8)
-    if version != 1:
-        raise ValueError(f"{path}: snapshot version {version} not supported")
-    if struct.unpack_from("<Q", data, len(data) - 8)[0] != fnv1a(data[:-8]):
-        raise ValueError(f"{path}: checksum mismatch")
-    at, end, out = 16, len(data) - 8, {}
-    for _ in range(count):
-        (n_name,) = struct.unpack_from("<H", data, at)
-        name = data[at + 2:at + 2 + n_name].decode()
-        at += 2 + n_name
-        kind, n = struct.unpack_from("<BQ", data, at)
-        at += 9
-        code, width = TYPES[kind]
-        if n * width > end - at:
-            raise ValueError(f"{path}: record {name} longer than the file")
-        raw = data[at:at + n * width]
-        at += n * width
-        if code is None:
-            out[name] = raw.decode(errors="replace")
-        else:
-            a = array.array(code)
-            a.frombytes(raw)
-            out[name] = a.tolist()
-    return out
+_REPO_PYTHON = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
+if os.path.isdir(os.path.join(_REPO_PYTHON, "dem2d")):
+    sys.path.insert(0, _REPO_PYTHON)  # the source tree's package; else the installed one
+from dem2d.figures import pyplot  # noqa: E402
+from dem2d.snapshot import read_snapshot  # noqa: E402
 
 
 def main():
-    snap = read_snapshot(sys.argv[1])
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("snapshot", help="a .dsnap file, e.g. RUN/final.dsnap")
+    ap.add_argument("png", help="the figure to write")
+    a = ap.parse_args()
+    snap = read_snapshot(a.snapshot)
+    plt = pyplot()
     from matplotlib.collections import PolyCollection
 
     pose = snap["derivative_0"]
@@ -80,7 +48,7 @@ def main():
     ax.set_aspect("equal")
     fig.colorbar(pc, ax=ax, label="rotation [rad]")
     ax.set_title(f"t = {snap['time'][0]:.4g} s, step {snap['step'][0]}")
-    fig.savefig(sys.argv[2], dpi=150, bbox_inches="tight")
+    fig.savefig(a.png, dpi=150, bbox_inches="tight")
 
 
 if __name__ == "__main__":
