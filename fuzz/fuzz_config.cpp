@@ -14,7 +14,8 @@ struct Any {
   double x = 1.0;
   long long n = 3;
   bool b = false;
-  std::string t = "one", p = "f.vtp";
+  enum class T { one, two } t = T::one;
+  std::string p = "f.vtp";
   std::vector<double> v{1.0};
   std::vector<Item> items;
 };
@@ -27,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.real("a.x", &a.x, "m", "x", Range::greater_than(0));
   s.integer("a.n", &a.n, "n", Range::between(1, 100));
   s.boolean("b", &a.b, "b");
-  s.text("t", &a.t, "t", {"one", "two"});
+  s.choice("t", &a.t, {{"one", Any::T::one}, {"two", Any::T::two}}, "t");
   s.path("p", &a.p, "p");
   s.real_list("v", &a.v, "m", "v");
   s.list<Item>("items", &a.items, "items", [](dem::config::Schema& is, Item& it) {

@@ -103,7 +103,7 @@ GreyImage decode_image(const std::string& bytes, const std::string& file) {
 
 std::vector<std::int32_t> label_pixels(const GreyImage& img, const std::vector<GreyLevel>& levels, const std::string& file) {
   std::map<long long, bool> is_aggregate;
-  for (const GreyLevel& l : levels) is_aggregate[l.grey] = l.phase == "aggregate";
+  for (const GreyLevel& l : levels) is_aggregate[l.grey] = l.phase == Phase::aggregate;
   const std::size_t n = img.pixels.size();
   std::vector<std::int32_t> label(n, -1);
   std::vector<char> agg(n, 0);

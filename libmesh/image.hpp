@@ -42,7 +42,7 @@ GreyImage decode_image(const std::string& bytes, const std::string& file);
 // Which grey level is which phase.
 struct GreyLevel {
   long long grey = 0;
-  std::string phase = "matrix"; // matrix | aggregate
+  Phase phase = Phase::matrix;
 };
 
 // Label per pixel: -1 matrix, k ≥ 0 aggregate component k (numbered in raster

@@ -17,8 +17,8 @@ using config::Range;
 void declare_mesh_config(config::Schema& s, MeshConfig& c) {
   s.path("output.file", &c.output_file,
          "particle-mesh file to write (VTK XML PolyData, format dem2d-particle-mesh v1)");
-  s.text("domain.shape", &c.shape, "specimen shape: an axis-aligned rectangle or a gmsh geometry",
-         {"rectangle", "gmsh"});
+  s.choice("domain.shape", &c.shape, {{"rectangle", DomainShape::rectangle}, {"gmsh", DomainShape::gmsh}},
+           "specimen shape: an axis-aligned rectangle or a gmsh geometry");
   s.real("domain.width", &c.width, "m", "rectangle width (x)", Range::greater_than(0));
   s.real("domain.height", &c.height, "m", "rectangle height (y)", Range::greater_than(0));
   s.path("domain.geo_file", &c.geo_file, "gmsh geometry file (.geo) when domain.shape is gmsh");
@@ -28,9 +28,9 @@ void declare_mesh_config(config::Schema& s, MeshConfig& c) {
             Range::at_least(0));
   s.real("particles.mean_area", &c.mean_area, "m^2", "mean particle area (used when particles.count is 0)",
          Range::greater_than(0));
-  s.text("seeds.source", &c.seed_source,
-         "seed points: uniform random with a minimum spacing, or the nodes of gmsh's 2D mesh (follow its size field)",
-         {"random", "gmsh_nodes"});
+  s.choice(
+      "seeds.source", &c.seed_source, {{"random", SeedSource::random}, {"gmsh_nodes", SeedSource::gmsh_nodes}},
+      "seed points: uniform random with a minimum spacing, or the nodes of gmsh's 2D mesh (follow its size field)");
   s.integer("seeds.random_seed", &c.random_seed, "seed of the random number generator (mt19937_64)",
             Range::at_least(0));
   s.real("seeds.min_spacing", &c.min_spacing, "1",
@@ -46,9 +46,9 @@ void declare_mesh_config(config::Schema& s, MeshConfig& c) {
 namespace {
 
 Domain make_domain(const MeshConfig& c, const config::Schema& s, std::vector<Vec2>& nodes) {
-  if (c.shape == "rectangle") {
+  if (c.shape == DomainShape::rectangle) {
     if (!c.geo_file.empty()) s.fail("domain.geo_file", "is only used when domain.shape is gmsh");
-    if (c.seed_source == "gmsh_nodes") s.fail("seeds.source", "gmsh_nodes needs domain.shape: gmsh");
+    if (c.seed_source == SeedSource::gmsh_nodes) s.fail("seeds.source", "gmsh_nodes needs domain.shape: gmsh");
     return Domain::rectangle(0.0, 0.0, c.width, c.height);
   }
   if (c.geo_file.empty()) s.fail("domain.shape", "gmsh needs domain.geo_file");
@@ -56,7 +56,7 @@ Domain make_domain(const MeshConfig& c, const config::Schema& s, std::vector<Vec
     s.fail(s.was_set("domain.width") ? "domain.width" : "domain.height", "is only used when domain.shape is rectangle");
   GmshDomainOptions opt;
   opt.mesh_size_factor = c.mesh_size_factor;
-  opt.want_nodes = c.seed_source == "gmsh_nodes";
+  opt.want_nodes = c.seed_source == SeedSource::gmsh_nodes;
   try {
     GmshDomain g = load_gmsh_domain(c.geo_file, opt);
     nodes = std::move(g.nodes);
@@ -94,7 +94,7 @@ MeshResult generate_particle_mesh(const MeshConfig& c, const config::Schema& s) 
   const double area = r.domain.area();
   r.profile.domain = lap(clock);
 
-  if (c.seed_source == "random") {
+  if (c.seed_source == SeedSource::random) {
     // count 0 means "from particles.mean_area" (as --print-default-config
     // prints it, so that a printed default loads back); a count with a mean
     // area given as well is ambiguous.

@@ -11,16 +11,20 @@
 
 namespace dem::mesh {
 
+enum class DomainShape { rectangle, gmsh };
+// Seed points: uniform random with a minimum spacing, or the nodes of gmsh's 2D mesh.
+enum class SeedSource { random, gmsh_nodes };
+
 struct MeshConfig {
   std::string output_file = "out/mesh/particle_mesh.vtp"; // the particle-mesh file (.vtp)
-  std::string shape = "rectangle"; // "rectangle" or "gmsh"
+  DomainShape shape = DomainShape::rectangle;
   double width = 0.40;         // m, rectangle
   double height = 0.10;        // m, rectangle
   std::string geo_file;        // gmsh geometry (.geo)
   double mesh_size_factor = 1; // 1, scales the .geo's mesh sizes
   long long count = 0;         // particles requested (0: from mean_area)
   double mean_area = 1e-4;     // m², mean particle area
-  std::string seed_source = "random"; // "random" or "gmsh_nodes"
+  SeedSource seed_source = SeedSource::random;
   long long random_seed = 1;
   double min_spacing = 0.5;    // 1, minimum seed distance as a fraction of sqrt(A/N)
   long long lloyd_iterations = 0;

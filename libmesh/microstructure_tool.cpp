@@ -18,16 +18,17 @@ void declare_microstructure_config(config::Schema& s, MicrostructureConfig& c) {
   s.path("output.summary", &c.output_summary, "optional YAML summary (counts, fractions); empty for none");
   s.integer("seed", &c.seed, "random seed of the arrangement (macro seeds, angles, scatter, shapes, positions)",
             Range::at_least(0));
-  s.text("method", &c.method,
-         "how aggregates are placed: overlay (paper §5.1: scaled and rotated macro particles), grading "
-         "(take-and-place from a grading curve), image (segmented PGM or PNG image)",
-         {"overlay", "grading", "image"});
-  s.text("inside_test", &c.inside_test,
-         "a fine particle is aggregate if more than half of its area is covered (majority) or its centroid is (centroid)",
-         {"majority", "centroid"});
-  s.text("aggregate_pairs", &c.aggregate_pairs,
-         "class of a bond between two different aggregates: interface (i) or aggregate (a); the paper is silent",
-         {"interface", "aggregate"});
+  s.choice(
+      "method", &c.method,
+      {{"overlay", PlacementMethod::overlay}, {"grading", PlacementMethod::grading}, {"image", PlacementMethod::image}},
+      "how aggregates are placed: overlay (paper §5.1: scaled and rotated macro particles), grading "
+      "(take-and-place from a grading curve), image (segmented PGM or PNG image)");
+  s.choice(
+      "inside_test", &c.inside_test, {{"majority", InsideTest::majority}, {"centroid", InsideTest::centroid}},
+      "a fine particle is aggregate if more than half of its area is covered (majority) or its centroid is (centroid)");
+  s.choice("aggregate_pairs", &c.aggregate_pairs,
+           {{"interface", AggregatePairPolicy::as_interface_layer}, {"aggregate", AggregatePairPolicy::as_aggregate}},
+           "class of a bond between two different aggregates: interface (i) or aggregate (a); the paper is silent");
   s.real("target_fraction", &c.target_fraction, "1",
          "aggregate area / specimen area (overlay, grading); paper: 0.525 compression, 0.384 tension", Range::open(0, 1));
   s.integer("overlay.macro_count", &c.macro_count, "number of macro particles (aggregates); paper: 46 and 220",
@@ -38,8 +39,8 @@ void declare_microstructure_config(config::Schema& s, MicrostructureConfig& c) {
          Range::between(0, 180));
   s.real("overlay.scale_scatter", &c.scale_scatter, "1",
          "a: scale factor of macro particle k is s*(1 + a*u_k), u_k uniform in [-1, 1]", Range::between(0, 0.9));
-  s.text("grading.curve", &c.curve, "grading curve: fuller (P = (d/d_max)^q) or table (sieve_sizes, passing)",
-         {"fuller", "table"});
+  s.choice("grading.curve", &c.curve, {{"fuller", GradingCurveKind::fuller}, {"table", GradingCurveKind::table}},
+           "grading curve: fuller (P = (d/d_max)^q) or table (sieve_sizes, passing)");
   s.real("grading.d_min", &c.d_min, "m", "smallest aggregate size (equivalent diameter) of a Fuller curve",
          Range::greater_than(0));
   s.real("grading.d_max", &c.d_max, "m", "largest aggregate size of a Fuller curve", Range::greater_than(0));
@@ -60,11 +61,21 @@ void declare_microstructure_config(config::Schema& s, MicrostructureConfig& c) {
   s.list<GreyLevel>("image.levels", &c.levels, "grey level -> phase; every level in the image must be listed",
                     [](config::Schema& item, GreyLevel& l) {
                       item.integer("grey", &l.grey, "grey level", config::Range::between(0, 65535));
-                      item.text("phase", &l.phase, "phase of this level", {"matrix", "aggregate"});
+                      item.choice("phase", &l.phase, {{"matrix", Phase::matrix}, {"aggregate", Phase::aggregate}},
+                                  "phase of this level");
                     });
 }
 
 namespace {
+
+const char* method_name(PlacementMethod m) {
+  switch (m) {
+  case PlacementMethod::overlay: return "overlay";
+  case PlacementMethod::grading: return "grading";
+  case PlacementMethod::image: return "image";
+  }
+  return "?";
+}
 
 std::string num(double v) {
   std::ostringstream o;
@@ -75,13 +86,13 @@ std::string num(double v) {
 void check(const config::Schema& s, const MicrostructureConfig& c, const ParticleMesh& mesh) {
   const double w = mesh.bounds[2] - mesh.bounds[0], h = mesh.bounds[3] - mesh.bounds[1];
   if (mesh.size() == 0) throw FileFormatError(c.input_mesh, "the particle mesh holds no particles");
-  if (c.method == "overlay" && static_cast<std::size_t>(c.macro_count) > mesh.size())
+  if (c.method == PlacementMethod::overlay && static_cast<std::size_t>(c.macro_count) > mesh.size())
     s.fail("overlay.macro_count", std::to_string(c.macro_count) + " aggregates but the mesh has only " +
                                       std::to_string(mesh.size()) + " particles");
-  if (c.method == "grading") {
+  if (c.method == PlacementMethod::grading) {
     if (c.vertices_min > c.vertices_max) s.fail("grading.vertices_min", "larger than grading.vertices_max");
     double dmax = c.d_max;
-    if (c.curve == "fuller") {
+    if (c.curve == GradingCurveKind::fuller) {
       if (!(c.d_min < c.d_max)) s.fail("grading.d_min", "must be smaller than grading.d_max");
     } else {
       if (c.sieve_sizes.size() < 2) s.fail("grading.sieve_sizes", "a table curve needs at least two sieve sizes");
@@ -94,12 +105,12 @@ void check(const config::Schema& s, const MicrostructureConfig& c, const Particl
       if (!(c.passing.back() > c.passing.front())) s.fail("grading.passing", "must grow over the size range");
       dmax = c.sieve_sizes.back();
     }
-    const std::string key = c.curve == "fuller" ? "grading.d_max" : "grading.sieve_sizes";
+    const std::string key = c.curve == GradingCurveKind::fuller ? "grading.d_max" : "grading.sieve_sizes";
     if (dmax + 2.0 * c.min_gap >= std::min(w, h))
       s.fail(key, "aggregate size " + num(dmax) + " m (plus gaps) is not smaller than the specimen (" + num(w) + " x " +
                       num(h) + " m)");
   }
-  if (c.method == "image") {
+  if (c.method == PlacementMethod::image) {
     if (c.image_file.empty()) s.fail("image.file", "method 'image' needs an image file");
     if (c.levels.empty()) s.fail("image.levels", "method 'image' needs the grey level -> phase map");
     for (std::size_t i = 0; i < c.levels.size(); ++i)
@@ -117,9 +128,9 @@ MicrostructureResult build_microstructure(const config::Schema& s, const Microst
   MicrostructureResult r;
   r.mesh = input;
   const FineParticles fine(r.mesh);
-  const InsideTest test = c.inside_test == "centroid" ? InsideTest::centroid : InsideTest::majority;
+  const InsideTest test = c.inside_test;
   const auto seed = static_cast<std::uint64_t>(c.seed);
-  if (c.method == "overlay") {
+  if (c.method == PlacementMethod::overlay) {
     const std::vector<Polygon> cells =
         macro_tessellation(input.bounds, static_cast<std::size_t>(c.macro_count), static_cast<int>(c.lloyd_iterations), seed);
     OverlayParams p;
@@ -132,9 +143,10 @@ MicrostructureResult build_microstructure(const config::Schema& s, const Microst
     r.assignment = std::move(o.assignment);
     r.aggregates = std::move(o.aggregates);
     r.scale = o.scale;
-  } else if (c.method == "grading") {
+  } else if (c.method == PlacementMethod::grading) {
     GradingParams g;
-    g.curve = c.curve == "fuller" ? fuller_curve(c.d_min, c.d_max, c.fuller_exponent) : GradingCurve{c.sieve_sizes, c.passing};
+    g.curve = c.curve == GradingCurveKind::fuller ? fuller_curve(c.d_min, c.d_max, c.fuller_exponent)
+                                                  : GradingCurve{c.sieve_sizes, c.passing};
     g.target_fraction = c.target_fraction;
     g.min_gap = c.min_gap;
     g.vertices_min = static_cast<int>(c.vertices_min);
@@ -154,8 +166,7 @@ MicrostructureResult build_microstructure(const config::Schema& s, const Microst
   r.mesh.phase = r.assignment.phase;
   r.mesh.aggregate_id = r.assignment.aggregate_id;
   const std::vector<SharedEdge> edges = shared_edges(r.mesh);
-  const AggregatePairPolicy policy =
-      c.aggregate_pairs == "aggregate" ? AggregatePairPolicy::as_aggregate : AggregatePairPolicy::as_interface_layer;
+  const AggregatePairPolicy policy = c.aggregate_pairs;
   r.census = interface_census(edges, r.mesh.phase, r.mesh.aggregate_id, policy);
 
   // Provenance: this tool and config, chained to the input mesh's config hash.
@@ -174,13 +185,16 @@ MicrostructureResult build_microstructure(const config::Schema& s, const Microst
   for (std::int32_t ph : r.mesh.phase) n_agg += ph == 1 ? 1u : 0u;
   std::ostringstream y;
   y << "format: dem2d-microstructure-summary\nversion: 1\n"
-    << "tool: " << pv.tool << "\ntool_version: \"" << pv.tool_version << "\"\nseed: " << pv.seed
-    << "\nconfig_hash: \"" << pv.config_hash << "\"\nsource: \"" << pv.source << "\"\n"
-    << "method: " << c.method << "\ninside_test: " << c.inside_test << "\n";
-  if (c.method != "image") y << "target_fraction: " << num(c.target_fraction) << "\n";
+    << "tool: " << pv.tool << "\ntool_version: \"" << pv.tool_version << "\"\nseed: " << pv.seed << "\nconfig_hash: \""
+    << pv.config_hash << "\"\nsource: \"" << pv.source << "\"\n"
+    << "method: " << method_name(c.method)
+    << "\ninside_test: " << (c.inside_test == InsideTest::centroid ? "centroid" : "majority") << "\n";
+  if (c.method != PlacementMethod::image) y << "target_fraction: " << num(c.target_fraction) << "\n";
   y << "achieved_fraction: " << num(r.assignment.fraction) << "\n";
-  if (c.method == "overlay") y << "scale_factor: " << num(r.scale) << "\nmacro_particles: " << c.macro_count << "\n";
-  if (c.method == "grading") y << "placed_aggregates: " << r.aggregates.size() << "\ngrading_ks_distance: " << num(r.grading_ks) << "\n";
+  if (c.method == PlacementMethod::overlay)
+    y << "scale_factor: " << num(r.scale) << "\nmacro_particles: " << c.macro_count << "\n";
+  if (c.method == PlacementMethod::grading)
+    y << "placed_aggregates: " << r.aggregates.size() << "\ngrading_ks_distance: " << num(r.grading_ks) << "\n";
   y << "aggregates: " << r.assignment.aggregate_count << "\n"
     << "mismatch_area: " << num(r.assignment.mismatch_area) << "\n"
     << "particles:\n  total: " << r.mesh.size() << "\n  aggregate: " << n_agg << "\n  matrix: " << r.mesh.size() - n_agg << "\n"

@@ -12,14 +12,19 @@
 
 namespace dem::micro {
 
+// How the aggregates are placed: overlay (paper §5.1), grading (take and place), image.
+enum class PlacementMethod { overlay, grading, image };
+enum class GradingCurveKind { fuller, table };
+
 struct MicrostructureConfig {
   std::string input_mesh;     // particle mesh from dem-mesh
   std::string output_mesh;    // the same mesh with phase and aggregate_id
   std::string output_summary; // optional YAML summary ("" = none)
   long long seed = 1;
-  std::string method = "overlay";      // overlay | grading | image
-  std::string inside_test = "majority"; // majority | centroid
-  std::string aggregate_pairs = "interface"; // class of a bond between two different aggregates: interface | aggregate
+  PlacementMethod method = PlacementMethod::overlay;
+  InsideTest inside_test = InsideTest::majority;
+  // Class of a bond between two different aggregates: (i) or (a).
+  AggregatePairPolicy aggregate_pairs = AggregatePairPolicy::as_interface_layer;
   double target_fraction = 0.525;      // aggregate area / specimen area (overlay, grading)
   // overlay (paper §5.1)
   long long macro_count = 46;
@@ -27,7 +32,7 @@ struct MicrostructureConfig {
   double max_rotation = 180.0; // degrees
   double scale_scatter = 0.0;
   // grading
-  std::string curve = "fuller"; // fuller | table
+  GradingCurveKind curve = GradingCurveKind::fuller;
   double d_min = 0.004, d_max = 0.016, fuller_exponent = 0.5;
   std::vector<double> sieve_sizes, passing;
   double min_gap = 0.0005;

@@ -95,10 +95,10 @@ struct Timing {
 
 Timing run(const ParticleMesh& mesh, const Case& c, int steps, int n_ip, std::size_t& bonds, BondCensus& census) {
   BondConfig cfg;
-  cfg.model = "interface";
+  cfg.model = BondModelKind::interface;
   cfg.n_ip = n_ip;
   cfg.interface.closed_form_elastic = c.closed_form;
-  cfg.classes.mode = c.classes ? "on" : "off";
+  cfg.phases.mode = c.classes ? PhasesMode::on : PhasesMode::off;
   InterfaceBondModel model(mesh, cfg, 1);
   if (c.classes) std::printf("# %s: %s\n", c.name, model.class_summary().c_str());
   bonds = model.size();

@@ -94,7 +94,7 @@ int scaling(int max_side) {
     std::vector<double> pos;
     Particles p = make_particles(mesh, 2500.0, pos);
     BondConfig bc;
-    bc.model = "interface";
+    bc.model = BondModelKind::interface;
     bc.interface.scatter = 0.0;
     SolverSettings st;
     st.contact.stiffness = 1e9;
@@ -150,7 +150,8 @@ int main(int argc, char** argv) {
       // physical position, velocity and acceleration whatever the scheme
       // (integrator.hpp), so they are a valid Verlet state (benchmark only; a
       // run refuses the mismatch).
-      if (cfg.integrator == "verlet" && state.text("integrator") != "verlet") state.put_text("integrator", "verlet");
+      if (cfg.integrator == Scheme::verlet && state.text("integrator") != "verlet")
+        state.put_text("integrator", "verlet");
       const double dt_config = s->time_step();
       s->load_state(state);
       // A snapshot carries its run's time step (a restart must continue with

@@ -87,9 +87,9 @@ void bench_settle() {
     s.gravity = {0.0, -9.81};
     GroupConfig walls;
     walls.name = "walls";
-    walls.select = "ids";
+    walls.select = GroupSelect::ids;
     walls.ids = {0, 1, 2};
-    walls.x.mode = walls.y.mode = walls.rotation.mode = "fixed";
+    walls.x.mode = walls.y.mode = walls.rotation.mode = DofMode::fixed;
     std::vector<Group> groups{resolve_group(walls, "walls", p, pos)};
     Solver solver(std::move(p), std::move(pos), s, std::move(groups), nullptr);
     solver.set_time_step(0.5 * solver.critical_time_step());

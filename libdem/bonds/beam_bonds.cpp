@@ -25,8 +25,9 @@ std::uint64_t mix(std::uint64_t seed, std::uint64_t stream) {
 
 // One beam's threshold drawn from the configured distribution around `mean`.
 double draw_threshold(const BeamConfig& c, double mean, std::uint64_t bits) {
-  if (c.threshold_distribution == "uniform") return mean * (1.0 + c.scatter * (2.0 * unit_interval(bits) - 1.0));
-  if (c.threshold_distribution == "weibull") {
+  if (c.threshold_distribution == ThresholdDistribution::uniform)
+    return mean * (1.0 + c.scatter * (2.0 * unit_interval(bits) - 1.0));
+  if (c.threshold_distribution == ThresholdDistribution::weibull) {
     // Inverse of F(t) = 1 − exp(−(t/mean)^m); u is kept off 0 so t > 0.
     const double u = unit_interval(bits) + 0x1p-54;
     return mean * std::pow(-std::log1p(-u), 1.0 / c.weibull_modulus);

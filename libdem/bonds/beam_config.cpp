@@ -31,10 +31,12 @@ void declare_beam_config(config::Schema& schema, BeamConfig& cfg) {
   schema.boolean("bonds.beam.break_in_compression", &cfg.break_in_compression,
                  "true: the strain term counts in compression as in tension (the rule as printed); false: only a "
                  "stretched beam's strain enters the rule");
-  schema.text("bonds.beam.threshold_distribution", &cfg.threshold_distribution,
-              "per-beam disorder of eps_th and theta_th (independent draws): fixed (every beam the same), uniform "
-              "(threshold·[1-a, 1+a], a = scatter) or weibull (threshold is the scale, weibull_modulus the shape)",
-              {"fixed", "uniform", "weibull"});
+  schema.choice("bonds.beam.threshold_distribution", &cfg.threshold_distribution,
+                {{"fixed", ThresholdDistribution::fixed},
+                 {"uniform", ThresholdDistribution::uniform},
+                 {"weibull", ThresholdDistribution::weibull}},
+                "per-beam disorder of eps_th and theta_th (independent draws): fixed (every beam the same), uniform "
+                "(threshold·[1-a, 1+a], a = scatter) or weibull (threshold is the scale, weibull_modulus the shape)");
   schema.real("bonds.beam.scatter", &cfg.scatter, "1",
               "half-width a of the uniform threshold distribution", Range{0.0, 1.0, false, true});
   schema.real("bonds.beam.weibull_modulus", &cfg.weibull_modulus, "1",

@@ -10,6 +10,9 @@
 
 namespace dem {
 
+// Per-beam disorder of the breaking thresholds.
+enum class ThresholdDistribution { fixed, uniform, weibull };
+
 struct BeamConfig {
   double E = 1.2e10;          // Pa, Young's modulus of the beam material
   double nu = 0.2;            // 1, Poisson's ratio (gives G = E / (2(1 + ν)) when G = 0)
@@ -19,7 +22,7 @@ struct BeamConfig {
   double eps_th = 1.0e-4;     // 1, longitudinal-strain threshold ε_th of the breaking rule
   double theta_th = 1.0e-3;   // rad, end-rotation threshold θ_th of the breaking rule
   bool break_in_compression = true; // false: only a stretched beam's strain enters the rule
-  std::string threshold_distribution = "fixed"; // fixed | uniform | weibull (per beam, per threshold)
+  ThresholdDistribution threshold_distribution = ThresholdDistribution::fixed; // per beam, per threshold
   double scatter = 0.0;       // 1, half-width a of the uniform distribution: threshold·[1 − a, 1 + a]
   double weibull_modulus = 6.0; // 1, shape m of the Weibull distribution (threshold = its scale)
 };

@@ -12,11 +12,11 @@ namespace dem {
 using config::Range;
 
 void declare_bond_config(config::Schema& schema, BondConfig& cfg) {
-  schema.text("bonds.model", &cfg.model,
-              "cohesive bonds along shared edges: none (non-cohesive DEM, paper §2) or interface "
-              "(edge interfaces with Mohr–Coulomb softening plasticity, paper §4) or beam (Timoshenko beams between "
-              "the centres of mass, brittle breaking rule, paper §3, docs/beams.md)",
-              {"none", "interface", "beam"});
+  schema.choice("bonds.model", &cfg.model,
+                {{"none", BondModelKind::none}, {"interface", BondModelKind::interface}, {"beam", BondModelKind::beam}},
+                "cohesive bonds along shared edges: none (non-cohesive DEM, paper §2) or interface "
+                "(edge interfaces with Mohr–Coulomb softening plasticity, paper §4) or beam (Timoshenko beams between "
+                "the centres of mass, brittle breaking rule, paper §3, docs/beams.md)");
   schema.integer("bonds.n_ip", &cfg.n_ip,
                  "integration points (spring sets) per interface, at the midpoints of n_ip equal segments "
                  "(default from the convergence study in docs/bonds.md)",
@@ -28,10 +28,10 @@ void declare_bond_config(config::Schema& schema, BondConfig& cfg) {
               Range::greater_than(0));
   schema.real("bonds.interface.k_t", &c.k_t, "N/m^2",
               "tangential stiffness (paper §4: 360 kN/cm²), same reading as k_n", Range::greater_than(0));
-  schema.text("bonds.interface.stiffness_reading", &c.stiffness_reading,
-              "reading of Eqs. (18)-(19): whole_bond (each of n_ip points k/n_ip, σ = f/(h/n_ip), model notes "
-              "§1) or per_length (k is a stiffness per unit interface length)",
-              {"whole_bond", "per_length"});
+  schema.choice("bonds.interface.stiffness_reading", &c.stiffness_reading,
+                {{"whole_bond", StiffnessReading::whole_bond}, {"per_length", StiffnessReading::per_length}},
+                "reading of Eqs. (18)-(19): whole_bond (each of n_ip points k/n_ip, σ = f/(h/n_ip), model notes "
+                "§1) or per_length (k is a stiffness per unit interface length)");
   schema.real("bonds.interface.sigma_n_max", &c.sigma_n_max, "Pa",
               "mean tensile strength σ_n^max (paper §4: 0.12 kN/cm²)", Range::greater_than(0));
   schema.real("bonds.interface.sigma_t_max", &c.sigma_t_max, "Pa",
@@ -50,9 +50,9 @@ void declare_bond_config(config::Schema& schema, BondConfig& cfg) {
   schema.real("bonds.interface.scatter", &c.scatter, "1",
               "half-width a of the per-interface strength scatter: uniform on mean·[1-a, 1+a] (paper §4: ±10 %)",
               Range{0.0, 1.0, false, true});
-  schema.text("bonds.interface.scatter_mode", &c.scatter_mode,
-              "same: one draw per interface scales σ_n^max and σ_t^max alike; independent: one draw each",
-              {"same", "independent"});
+  schema.choice("bonds.interface.scatter_mode", &c.scatter_mode,
+                {{"same", ScatterMode::same}, {"independent", ScatterMode::independent}},
+                "same: one draw per interface scales σ_n^max and σ_t^max alike; independent: one draw each");
   schema.boolean("bonds.interface.allow_snap_back", &c.allow_snap_back,
                  "accept interfaces whose fracture energy is not larger than the elastic energy at the peak "
                  "(G_f <= ½σ^max·u*); such points then fail without a softening branch");
@@ -60,17 +60,18 @@ void declare_bond_config(config::Schema& schema, BondConfig& cfg) {
                  "evaluate never-yielded interfaces, and yielded ones while a bound proves all their points "
                  "elastic (resting), in closed form (false: every point through the return mapping; same "
                  "result to round-off, for verification)");
-  schema.text("bonds.phases.mode", &cfg.classes.mode,
-              "per-class interface parameters (paper §5.1, Eq. 21): auto (on when the mesh has aggregate "
-              "particles, phase 1), on (also for a matrix-only mesh: every bond class (m) with bonds.phases.matrix), "
-              "off (every bond bonds.interface.*); when on, k_n, k_t, sigma^max and G_f come from "
-              "bonds.phases.*, everything else from bonds.interface.*",
-              {"auto", "on", "off"});
-  schema.text("bonds.phases.aggregate_pairs", &cfg.classes.aggregate_pairs,
-              "class of a bond between two different aggregates (the paper is silent): interface (i) or "
-              "aggregate (a); docs/microstructure.md gives the reasons for the default",
-              {"interface", "aggregate"});
-  declare_phase_parameters(schema, "bonds.phases", cfg.classes.phases);
+  schema.choice("bonds.phases.mode", &cfg.phases.mode,
+                {{"auto", PhasesMode::automatic}, {"on", PhasesMode::on}, {"off", PhasesMode::off}},
+                "per-class interface parameters (paper §5.1, Eq. 21): auto (on when the mesh has aggregate "
+                "particles, phase 1), on (also for a matrix-only mesh: every bond class (m) with bonds.phases.matrix), "
+                "off (every bond bonds.interface.*); when on, k_n, k_t, sigma^max and G_f come from "
+                "bonds.phases.*, everything else from bonds.interface.*");
+  schema.choice(
+      "bonds.phases.aggregate_pairs", &cfg.phases.aggregate_pairs,
+      {{"interface", AggregatePairPolicy::as_interface_layer}, {"aggregate", AggregatePairPolicy::as_aggregate}},
+      "class of a bond between two different aggregates (the paper is silent): interface (i) or "
+      "aggregate (a); docs/microstructure.md gives the reasons for the default");
+  declare_phase_parameters(schema, "bonds.phases", cfg.phases);
   declare_beam_config(schema, cfg.beam);
 }
 
@@ -94,18 +95,19 @@ std::optional<std::pair<std::string, std::string>> cross_field_problem(const Bon
 } // namespace
 
 void validate_bond_config(const config::Schema& schema, const BondConfig& cfg) {
-  if (cfg.model != "interface") return;
+  if (cfg.model != BondModelKind::interface) return;
   if (auto p = cross_field_problem(cfg)) schema.fail(p->first, p->second);
 }
 
 std::unique_ptr<BondModel> make_bond_model(const ParticleMesh& mesh, const BondConfig& cfg, std::uint64_t seed) {
-  if (cfg.model == "none") return nullptr;
-  if (cfg.model == "beam") return std::make_unique<BeamBondModel>(mesh, cfg.beam, seed);
-  if (cfg.model == "interface") {
+  switch (cfg.model) {
+  case BondModelKind::none: return nullptr;
+  case BondModelKind::beam: return std::make_unique<BeamBondModel>(mesh, cfg.beam, seed);
+  case BondModelKind::interface:
     if (auto p = cross_field_problem(cfg)) throw Error(ExitCode::bad_config, p->first + ": " + p->second);
     return std::make_unique<InterfaceBondModel>(mesh, cfg, seed);
   }
-  throw Error(ExitCode::bad_config, "bonds.model: unknown bond model '" + cfg.model + "'");
+  throw Error(ExitCode::internal, "bonds.model: unknown bond model");
 }
 
 } // namespace dem

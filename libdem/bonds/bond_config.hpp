@@ -13,12 +13,18 @@
 
 namespace dem {
 
+// Reading of the interface stiffnesses, Eqs. (18)-(19): the whole bond's
+// (model notes §1) or per unit interface length.
+enum class StiffnessReading { whole_bond, per_length };
+// same: one draw scales both strengths; independent: one draw each.
+enum class ScatterMode { same, independent };
+
 // Parameters of the interface model (paper §4). Defaults: the paper's §4
 // parameter set in SI (configs/materials/paper-s4-interface.yaml).
 struct InterfaceConfig {
   double k_n = 1.2e10;           // N/m² whole-bond reading (1200 kN/cm²); Pa/m per_length reading
   double k_t = 3.6e9;            // N/m² (360 kN/cm²)
-  std::string stiffness_reading = "whole_bond"; // whole_bond (notes §1) | per_length
+  StiffnessReading stiffness_reading = StiffnessReading::whole_bond;
   double sigma_n_max = 1.2e6;    // Pa, mean tensile strength (0.12 kN/cm²)
   double sigma_t_max = 1.2e6;    // Pa, mean cohesion (0.12 kN/cm²)
   double gamma_deg = 10.0;       // deg, angle of the tension surface f1
@@ -27,26 +33,34 @@ struct InterfaceConfig {
   double G_fn = 59.4;            // J/m², mode-I fracture energy (5.94e-4 kN/cm)
   double G_ft = 298.0;           // J/m², mode-II fracture energy (2.98e-3 kN/cm)
   double scatter = 0.10;         // 1, half-width a of the strength scatter (uniform on mean·[1−a, 1+a])
-  std::string scatter_mode = "same"; // same: one draw scales both strengths | independent
+  ScatterMode scatter_mode = ScatterMode::same;
   bool allow_snap_back = false;  // accept interfaces with G_f ≤ ½ σ^max u*
   bool closed_form_elastic = true; // closed-form path for never-yielded bonds (off: verification)
 };
 
-// Interface classes of the artificial microstructure (paper §5.1, Eq. 21).
-// When in use, k_n, k_t, σ^max and G_f of each interface come from its class
-// (matrix values × ratios, G_f per class) instead of bonds.interface.*; the
-// angles, the reading, the scatter and allow_snap_back stay shared.
-struct ClassesConfig {
-  std::string mode = "auto";             // auto: on if any particle has phase 1 (aggregate) | on | off
-  std::string aggregate_pairs = "interface"; // class of a bond between two different aggregates: interface | aggregate
-  PhaseParameters phases;                // matrix values, Eq. (21) ratios, G_f of (a) and (i)
+// Whether the interface classes are in use; automatic: if any particle has phase 1 (aggregate).
+enum class PhasesMode { automatic, on, off };
+
+// Interface classes of the artificial microstructure (paper §5.1, Eq. 21),
+// section `bonds.phases`: the mode, the class of a bond between two different
+// aggregates, and (inherited, keys bonds.phases.matrix.*, .ratios.*,
+// .fracture_energy.*) the matrix values, the Eq. (21) ratios and G_f of (a)
+// and (i). When in use, k_n, k_t, σ^max and G_f of each interface come from
+// its class instead of bonds.interface.*; the angles, the reading, the
+// scatter and allow_snap_back stay shared.
+struct PhasesConfig : PhaseParameters {
+  PhasesMode mode = PhasesMode::automatic;
+  AggregatePairPolicy aggregate_pairs = AggregatePairPolicy::as_interface_layer;
 };
 
+// none: non-cohesive; interface: paper §4; beam: paper §3, docs/beams.md.
+enum class BondModelKind { none, interface, beam };
+
 struct BondConfig {
-  std::string model = "none"; // none | interface (paper §4) | beam (paper §3, docs/beams.md)
+  BondModelKind model = BondModelKind::none;
   long long n_ip = 8;         // integration points (spring sets) per interface
   InterfaceConfig interface;
-  ClassesConfig classes;
+  PhasesConfig phases;
   BeamConfig beam;
 };
 

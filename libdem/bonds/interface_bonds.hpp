@@ -75,7 +75,7 @@
 //
 // Classes (paper §5.1, Eq. 21): on a mesh with phases each bond takes the
 // mean parameters of its class (a / m / i, interface_class.hpp), then the
-// per-bond scatter; see ClassesConfig and docs/bonds.md.
+// per-bond scatter; see PhasesConfig and docs/bonds.md.
 #include "libdem/bonds/bond_config.hpp"
 #include "libdem/bonds/interface_law.hpp"
 #include "libdem/geometry/vec2.hpp"
@@ -293,7 +293,7 @@ private:
   std::array<double, kInterfaceClassCount> G_fn_{}, G_ft_{};
   double tan_gamma_ = 0.0, tan_phi_ = 0.0, tan_psi_ = 0.0; // shape parameters, shared by all bonds
   bool classes_in_use_ = false;
-  std::string aggregate_pairs_ = "interface";
+  AggregatePairPolicy aggregate_pairs_ = AggregatePairPolicy::as_interface_layer;
   std::array<std::size_t, kInterfaceClassCount> class_count_{};
   std::size_t between_aggregates_ = 0;
 

@@ -170,7 +170,7 @@ std::string InterfaceBondModel::class_summary() const {
   std::string out = "interface classes: a " + n(class_count_[0]) + ", m " + n(class_count_[1]) + ", i " +
                     n(class_count_[2]) + " of " + n(size());
   out += " (" + n(between_aggregates_) + " between two aggregates, as " +
-         (aggregate_pairs_ == "aggregate" ? "a" : "i") + ")";
+         (aggregate_pairs_ == AggregatePairPolicy::as_aggregate ? "a" : "i") + ")";
   return out;
 }
 

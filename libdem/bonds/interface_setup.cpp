@@ -44,14 +44,13 @@ InterfaceBondModel::InterfaceBondModel(const ParticleMesh& mesh, const BondConfi
   const bool has_phases = mesh.phase.size() == mesh.size() && mesh.aggregate_id.size() == mesh.size();
   const bool any_aggregate =
       has_phases && std::any_of(mesh.phase.begin(), mesh.phase.end(), [](std::int32_t ph) { return ph == 1; });
-  const ClassesConfig& cc = cfg.classes;
-  classes_in_use_ = cc.mode == "on" || (cc.mode == "auto" && any_aggregate);
+  const PhasesConfig& cc = cfg.phases;
+  classes_in_use_ = cc.mode == PhasesMode::on || (cc.mode == PhasesMode::automatic && any_aggregate);
   aggregate_pairs_ = cc.aggregate_pairs;
-  const AggregatePairPolicy policy =
-      cc.aggregate_pairs == "aggregate" ? AggregatePairPolicy::as_aggregate : AggregatePairPolicy::as_interface_layer;
+  const AggregatePairPolicy policy = cc.aggregate_pairs;
   std::array<InterfaceParameters, kInterfaceClassCount> table{};
   for (std::size_t k = 0; k < kInterfaceClassCount; ++k)
-    table[k] = classes_in_use_ ? class_parameters(static_cast<InterfaceClass>(k), cc.phases)
+    table[k] = classes_in_use_ ? class_parameters(static_cast<InterfaceClass>(k), cc)
                                : InterfaceParameters{c.k_n, c.k_t, c.sigma_n_max, c.sigma_t_max, c.G_fn, c.G_ft};
   for (std::size_t k = 0; k < kInterfaceClassCount; ++k) {
     G_fn_[k] = table[k].G_fn;
@@ -95,9 +94,9 @@ InterfaceBondModel::InterfaceBondModel(const ParticleMesh& mesh, const BondConfi
     // Per-interface strength scatter on top of the class's mean, uniform on
     // mean·[1 − a, 1 + a]; one stream in bond order, whatever the classes.
     const double u_n = unit_interval(rng());
-    const double u_t = c.scatter_mode == "independent" ? unit_interval(rng()) : u_n;
+    const double u_t = c.scatter_mode == ScatterMode::independent ? unit_interval(rng()) : u_n;
     // Eqs. (18)-(19): whole_bond gives each point k/n_ip over h/n_ip, i.e. traction k·u/h.
-    const double to_traction = c.stiffness_reading == "per_length" ? 1.0 : 1.0 / g.h;
+    const double to_traction = c.stiffness_reading == StiffnessReading::per_length ? 1.0 : 1.0 / g.h;
     g.K_n = P.k_n * to_traction;
     g.K_t = P.k_t * to_traction;
     g.sigma_n_max = P.sigma_n_max * (1.0 + c.scatter * (2.0 * u_n - 1.0));

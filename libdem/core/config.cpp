@@ -164,27 +164,42 @@ void Schema::boolean(const std::string& key, bool* target, std::string doc) {
   f.default_text = f.value_text();
 }
 
-void Schema::text(const std::string& key, std::string* target, std::string doc, std::vector<std::string> choices) {
-  if (!choices.empty()) {
-    doc += " (one of:";
-    for (const auto& c : choices) doc += " " + c;
-    doc += ")";
-  }
+void Schema::text(const std::string& key, std::string* target, std::string doc) {
   Field& f = add(key, "text", "", std::move(doc));
   const std::string fk = full(key);
-  f.assign = [target, choices, fk](const YAML::Node& n, const Location& at) {
+  f.assign = [target, fk](const YAML::Node& n, const Location& at) {
+    if (!n.IsScalar()) throw ConfigError(at, fk, "expected a text value");
+    *target = n.Scalar();
+  };
+  f.value_text = [target] { return quote(*target); };
+  f.default_text = f.value_text();
+}
+
+void Schema::choice_impl(const std::string& key, std::vector<std::string> names, std::function<void(std::size_t)> set,
+                         std::function<std::size_t()> get, std::string doc) {
+  doc += " (one of:";
+  for (const auto& c : names) doc += " " + c;
+  doc += ")";
+  Field& f = add(key, "choice", "", std::move(doc));
+  const std::string fk = full(key);
+  f.assign = [names, set, fk](const YAML::Node& n, const Location& at) {
     if (!n.IsScalar()) throw ConfigError(at, fk, "expected a text value");
     const std::string& s = n.Scalar();
-    if (!choices.empty() && std::find(choices.begin(), choices.end(), s) == choices.end()) {
+    const auto it = std::find(names.begin(), names.end(), s);
+    if (it == names.end()) {
       std::string msg = "'" + s + "' is not one of:";
-      for (const auto& c : choices) msg += " " + c;
-      const std::string near = nearest(s, choices);
+      for (const auto& c : names) msg += " " + c;
+      const std::string near = nearest(s, names);
       if (!near.empty()) msg += " (did you mean '" + near + "'?)";
       throw ConfigError(at, fk, msg);
     }
-    *target = s;
+    set(static_cast<std::size_t>(it - names.begin()));
   };
-  f.value_text = [target] { return quote(*target); };
+  f.value_text = [names, get, fk] {
+    const std::size_t i = get();
+    if (i >= names.size()) throw Error(ExitCode::internal, fk + ": the value is none of the declared choices");
+    return quote(names[i]);
+  };
   f.default_text = f.value_text();
 }
 

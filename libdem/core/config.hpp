@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace YAML {
@@ -42,7 +43,7 @@ class Schema;
 // One declared key. Created through Schema's declaration methods.
 struct Field {
   std::string key;  // full dotted key
-  std::string type; // "real", "integer", "boolean", "text", "path", "real list", "list"
+  std::string type; // "real", "integer", "boolean", "text", "choice", "path", "path list", "real list", "list"
   std::string unit; // SI unit, "1" for dimensionless, "" where meaningless
   std::string doc;
   bool required = false;
@@ -70,8 +71,13 @@ public:
                      Range range = Range::none());
   void integer(const std::string& key, long long* target, std::string doc, Range range = Range::none());
   void boolean(const std::string& key, bool* target, std::string doc);
-  // A text value; if `choices` is non-empty the value must be one of them.
-  void text(const std::string& key, std::string* target, std::string doc, std::vector<std::string> choices = {});
+  // Free text (a name, a label).
+  void text(const std::string& key, std::string* target, std::string doc);
+  // One of a fixed set of names, held as an enum: `choices` pairs each name,
+  // as written in YAML, with its value, e.g.
+  //   s.choice("uniaxial.load", &c.load, {{"tension", Load::tension}, {"compression", Load::compression}}, "...");
+  template <class E>
+  void choice(const std::string& key, E* target, std::vector<std::pair<std::string, E>> choices, std::string doc);
   // A file path; relative paths are resolved against the config file's folder.
   // An optional path may be empty (none).
   void path(const std::string& key, std::string* target, std::string doc);
@@ -109,6 +115,8 @@ public:
 
 private:
   Field& add(const std::string& key, std::string type, std::string unit, std::string doc);
+  void choice_impl(const std::string& key, std::vector<std::string> names, std::function<void(std::size_t)> set,
+                   std::function<std::size_t()> get, std::string doc);
   void path_impl(const std::string& key, std::string* target, std::string doc, bool required);
   void path_list_impl(const std::string& key, std::vector<std::string>* target, std::string doc, bool required);
   void load_node(const YAML::Node& root, const std::string& file);
@@ -138,6 +146,24 @@ std::string hash_hex(const std::string& text);
 std::string nearest(const std::string& word, const std::vector<std::string>& candidates);
 
 // ---- template implementation ----
+template <class E>
+void Schema::choice(const std::string& key, E* target, std::vector<std::pair<std::string, E>> choices,
+                    std::string doc) {
+  std::vector<std::string> names;
+  std::vector<E> values;
+  for (auto& [name, value] : choices) {
+    names.push_back(std::move(name));
+    values.push_back(value);
+  }
+  auto set = [target, values](std::size_t i) { *target = values[i]; };
+  auto get = [target, values]() {
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (values[i] == *target) return i;
+    return values.size();
+  };
+  choice_impl(key, std::move(names), std::move(set), std::move(get), std::move(doc));
+}
+
 template <class T>
 void Schema::list(const std::string& key, std::vector<T>* target, std::string doc,
                   std::function<void(Schema&, T&)> bind) {

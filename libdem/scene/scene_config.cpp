@@ -7,8 +7,9 @@ using config::Range;
 namespace {
 
 void declare_dof(config::Schema& s, const std::string& dof, DofRule& r, const char* unit) {
-  s.text(dof + ".mode", &r.mode, "free | fixed | velocity (prescribed velocity history)",
-         {"free", "fixed", "velocity"});
+  s.choice(dof + ".mode", &r.mode,
+           {{"free", DofMode::free}, {"fixed", DofMode::fixed}, {"velocity", DofMode::velocity}},
+           "free | fixed | velocity (prescribed velocity history)");
   s.real(dof + ".velocity", &r.velocity, unit, "final velocity of a velocity-driven dof");
   s.real(dof + ".ramp_time", &r.ramp_time, "s", "the velocity rises linearly from 0 to its final value over this time",
          Range::at_least(0));
@@ -18,10 +19,20 @@ void declare_dof(config::Schema& s, const std::string& dof, DofRule& r, const ch
 
 void declare_group(config::Schema& s, GroupConfig& g) {
   s.text("name", &g.name, "name (column prefix in history.csv)");
-  s.text("select", &g.select, "how the particles are chosen", {"ids", "region", "side", "all"});
+  s.choice("select", &g.select,
+           {{"ids", GroupSelect::ids},
+            {"region", GroupSelect::region},
+            {"side", GroupSelect::side},
+            {"all", GroupSelect::all}},
+           "how the particles are chosen");
   s.real_list("ids", &g.ids, "1", "particle ids, for select: ids (negative: from the end, -1 = the last)");
   s.real_list("region", &g.region, "m", "xmin, ymin, xmax, ymax: particles whose centre lies inside, for select: region");
-  s.text("side", &g.side, "side of the specimen, for select: side", {"top", "bottom", "left", "right"});
+  s.choice("side", &g.side,
+           {{"top", SpecimenSide::top},
+            {"bottom", SpecimenSide::bottom},
+            {"left", SpecimenSide::left},
+            {"right", SpecimenSide::right}},
+           "side of the specimen, for select: side");
   s.real("side_depth", &g.side_depth, "m", "particles with a vertex within this distance of the side (0: touching it)",
          Range::at_least(0));
   declare_dof(s, "x", g.x, "m/s");
@@ -44,9 +55,9 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
   s.real("contact.damping_normal", &c.damping_normal, "1/s", "gamma_n of Eq. (2)", Range::at_least(0));
   s.real("contact.damping_tangential", &c.damping_tangential, "1/s", "gamma_t of Eq. (2)", Range::at_least(0));
   s.real("contact.friction", &c.friction, "1", "Coulomb friction coefficient mu of Eq. (2)", Range::at_least(0));
-  s.text("contact.tangential_model", &c.tangential_model,
-         "viscous: Eq. (2) as in the paper; spring: Cundall-Strack tangential spring (holds a heap at rest)",
-         {"viscous", "spring"});
+  s.choice("contact.tangential_model", &c.tangential_model,
+           {{"viscous", TangentialModel::viscous}, {"spring", TangentialModel::spring}},
+           "viscous: Eq. (2) as in the paper; spring: Cundall-Strack tangential spring (holds a heap at rest)");
   s.real("contact.tangential_stiffness", &c.tangential_stiffness, "N/m^2",
          "k_s of the Cundall-Strack spring (per unit thickness)", Range::at_least(0));
   s.boolean("contact.rotation_in_relative_velocity", &c.rotation_in_relative_velocity,
@@ -58,9 +69,10 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
             "no contact detection between particles whose bonds are all intact");
   s.real_list("gravity", &c.gravity, "m/s^2", "gravitational acceleration gx, gy");
   // Defaults: the work-precision study of issue 9 (docs/accuracy.md, kDefaultScheme).
-  s.text("integrator.scheme", &c.integrator,
-         "verlet: velocity Verlet (default, docs/accuracy.md); gear6 (the paper's), gear5, gear4: Gear predictor-corrector",
-         {"gear6", "gear5", "gear4", "verlet"});
+  s.choice(
+      "integrator.scheme", &c.integrator,
+      {{"gear6", Scheme::gear6}, {"gear5", Scheme::gear5}, {"gear4", Scheme::gear4}, {"verlet", Scheme::verlet}},
+      "verlet: velocity Verlet (default, docs/accuracy.md); gear6 (the paper's), gear5, gear4: Gear predictor-corrector");
   s.real("time.dt", &c.dt, "s", "time step (0: dt_fraction x the estimated critical step; paper: 5e-7 s)",
          Range::at_least(0));
   s.real("time.dt_fraction", &c.dt_fraction, "1",
@@ -74,16 +86,15 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
   s.real("stability.energy_tolerance", &c.energy_tolerance, "1",
          "flag a run whose energy balance error at the end exceeds this fraction of the energy put in and taken "
          "out (a warning in status.txt and on stderr; 0: off)", Range::at_least(0));
-  s.text("stability.energy_action", &c.energy_action,
-         "past stability.energy_tolerance: warn (stderr at the first history row past it, status.txt at the end) or "
-         "stop the run there as unstable (exit 6, status.txt, snapshot_last_good.dsnap: for ensembles and "
-         "Makefile-driven studies)",
-         {"warn", "stop"});
-  s.text("run.regime", &c.regime,
-         "quasi_static: the answer sought is the equilibrium path (particle damping allowed, the quasi-static check "
-         "runs); dynamic: inertia is part of the answer (no damping); auto: quasi_static for the uniaxial test, else "
-         "dynamic",
-         {"auto", "quasi_static", "dynamic"});
+  s.choice("stability.energy_action", &c.energy_action, {{"warn", LimitAction::warn}, {"stop", LimitAction::stop}},
+           "past stability.energy_tolerance: warn (stderr at the first history row past it, status.txt at the end) or "
+           "stop the run there as unstable (exit 6, status.txt, snapshot_last_good.dsnap: for ensembles and "
+           "Makefile-driven studies)");
+  s.choice("run.regime", &c.regime,
+           {{"auto", Regime::automatic}, {"quasi_static", Regime::quasi_static}, {"dynamic", Regime::dynamic}},
+           "quasi_static: the answer sought is the equilibrium path (particle damping allowed, the quasi-static check "
+           "runs); dynamic: inertia is part of the answer (no damping); auto: quasi_static for the uniaxial test, else "
+           "dynamic");
   s.real("damping.local", &c.damping_local, "1",
          "alpha of Cundall's local non-viscous damping, F = -alpha |F_unbalanced| sign(v) on every free dof "
          "(0: off; quasi-static regime only; docs/time-to-solution.md)",
@@ -98,15 +109,14 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
          "(uniaxial test: stress within 5 % of its running peak); 0: off (docs/time-to-solution.md: the §5 "
          "compression's own breaking bursts reach 0.02 at the peak at any rate)",
          Range::at_least(0));
-  s.text("quasi_static.action", &c.quasi_static_action,
-         "past quasi_static.kinetic_limit: warn (stderr at the first such row, status.txt at the end) or stop the "
-         "run there as unstable (exit 6)",
-         {"warn", "stop"});
-  s.text("loading.rate_control", &c.rate_control,
-         "adaptive loading rate: off (the velocity histories as written), or kinetic_share: every prescribed history "
-         "runs up to loading.max_factor times faster while the kinetic share stays near loading.kinetic_target "
-         "(quasi-static regime only; docs/time-to-solution.md)",
-         {"off", "kinetic_share"});
+  s.choice("quasi_static.action", &c.quasi_static_action, {{"warn", LimitAction::warn}, {"stop", LimitAction::stop}},
+           "past quasi_static.kinetic_limit: warn (stderr at the first such row, status.txt at the end) or stop the "
+           "run there as unstable (exit 6)");
+  s.choice("loading.rate_control", &c.rate_control,
+           {{"off", RateControl::off}, {"kinetic_share", RateControl::kinetic_share}},
+           "adaptive loading rate: off (the velocity histories as written), or kinetic_share: every prescribed history "
+           "runs up to loading.max_factor times faster while the kinetic share stays near loading.kinetic_target "
+           "(quasi-static regime only; docs/time-to-solution.md)");
   s.real("loading.max_factor", &c.load_rate.max_factor, "1",
          "largest rate factor r of the controller (r = 1: the written history)", Range::between(1, 1000));
   s.real("loading.kinetic_target", &c.load_rate.kinetic_target, "1",
@@ -143,23 +153,24 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
 }
 
 bool scene_is_quasi_static(const SceneConfig& c) {
-  return c.regime == "quasi_static" || (c.regime == "auto" && c.uniaxial.enabled);
+  return c.regime == Regime::quasi_static || (c.regime == Regime::automatic && c.uniaxial.enabled);
 }
 
 void validate_scene_config(const config::Schema& s, const SceneConfig& c, bool resolved) {
   if (!scene_is_quasi_static(c)) {
-    const char* why = c.regime == "dynamic" ? "the scene is declared dynamic (run.regime: dynamic)"
-                                            : "the scene is dynamic (run.regime: auto without the uniaxial test)";
+    const char* why = c.regime == Regime::dynamic ? "the scene is declared dynamic (run.regime: dynamic)"
+                                                  : "the scene is dynamic (run.regime: auto without the uniaxial test)";
     if (c.damping_local > 0.0)
       s.fail("damping.local", std::string("particle damping changes a dynamic answer, and ") + why +
                                   "; set run.regime: quasi_static if the equilibrium path is what is sought");
     if (c.damping_viscous > 0.0)
       s.fail("damping.viscous", std::string("particle damping changes a dynamic answer, and ") + why +
                                     "; set run.regime: quasi_static if the equilibrium path is what is sought");
-    if (c.rate_control != "off")
+    if (c.rate_control != RateControl::off)
       s.fail("loading.rate_control", std::string("an adaptive loading rate changes a dynamic answer, and ") + why +
                                          "; set run.regime: quasi_static if the equilibrium path is what is sought");
-    if (!resolved && c.quasi_static_kinetic_limit > 0.0 && c.regime == "dynamic" && s.was_set("quasi_static.kinetic_limit"))
+    if (!resolved && c.quasi_static_kinetic_limit > 0.0 && c.regime == Regime::dynamic &&
+        s.was_set("quasi_static.kinetic_limit"))
       s.fail("quasi_static.kinetic_limit", std::string("a quasi-static check in a scene declared dynamic"));
   }
   // A resolved config (a run directory's config.yaml, --restart) lists every
@@ -167,7 +178,7 @@ void validate_scene_config(const config::Schema& s, const SceneConfig& c, bool r
   if (!resolved && s.was_set("time.dt") && s.was_set("time.dt_fraction") && c.dt > 0.0)
     s.fail("time.dt", "give either time.dt or time.dt_fraction, not both");
   if (c.gravity.size() != 2) s.fail("gravity", "needs two numbers gx, gy");
-  if (c.tangential_model == "spring" && !(c.tangential_stiffness > 0.0))
+  if (c.tangential_model == TangentialModel::spring && !(c.tangential_stiffness > 0.0))
     s.fail("contact.tangential_stiffness", "must be positive for contact.tangential_model: spring");
   for (std::size_t g = 0; g < c.groups.size(); ++g) {
     const GroupConfig& grp = c.groups[g];
@@ -176,15 +187,17 @@ void validate_scene_config(const config::Schema& s, const SceneConfig& c, bool r
       if (c.groups[h].name == grp.name) s.fail("groups", key + ": group name '" + grp.name + "' is used twice");
     if (grp.force.size() != 3) s.fail("groups", key + ".force: needs three numbers fx, fy, moment");
     if (grp.force_ramp_time > c.end_time) s.fail("groups", key + ".force_ramp_time: longer than the run (time.end)");
-    if (grp.select == "region" && grp.region.size() != 4) s.fail("groups", key + ".region: needs xmin, ymin, xmax, ymax");
-    if (grp.select == "ids" && grp.ids.empty()) s.fail("groups", key + ".ids: empty list");
+    if (grp.select == GroupSelect::region && grp.region.size() != 4)
+      s.fail("groups", key + ".region: needs xmin, ymin, xmax, ymax");
+    if (grp.select == GroupSelect::ids && grp.ids.empty()) s.fail("groups", key + ".ids: empty list");
     const DofRule* rules[3] = {&grp.x, &grp.y, &grp.rotation};
     const char* names[3] = {"x", "y", "rotation"};
     for (int k = 0; k < 3; ++k) {
       const DofRule& r = *rules[k];
       const std::string dk = key + "." + names[k];
-      if (r.mode != "velocity" && (r.velocity != 0.0 || !r.history.empty()))
-        s.fail("groups", dk + ": a velocity is given but mode is '" + r.mode + "'");
+      if (r.mode != DofMode::velocity && (r.velocity != 0.0 || !r.history.empty()))
+        s.fail("groups",
+               dk + ": a velocity is given but mode is '" + (r.mode == DofMode::fixed ? "fixed" : "free") + "'");
       if (!r.history.empty() && r.velocity != 0.0) s.fail("groups", dk + ": give either history or velocity, not both");
       if (r.ramp_time > c.end_time) s.fail("groups", dk + ".ramp_time: longer than the run (time.end)");
       if (r.history.size() % 2 != 0) s.fail("groups", dk + ".history: needs pairs t, v");
@@ -192,10 +205,10 @@ void validate_scene_config(const config::Schema& s, const SceneConfig& c, bool r
         if (!(r.history[q] > r.history[q - 2])) s.fail("groups", dk + ".history: times must increase");
     }
   }
-  if (c.rate_control != "off") {
+  if (c.rate_control != RateControl::off) {
     bool driven = c.uniaxial.enabled;
     for (const GroupConfig& g : c.groups)
-      for (const DofRule* r : {&g.x, &g.y, &g.rotation}) driven = driven || r->mode == "velocity";
+      for (const DofRule* r : {&g.x, &g.y, &g.rotation}) driven = driven || r->mode == DofMode::velocity;
     if (!driven) s.fail("loading.rate_control", "no velocity-driven group or uniaxial test: nothing to run faster");
   }
   validate_bond_config(s, c.bonds);

@@ -3,6 +3,8 @@
 // unit and meaning (see `dem-solve --print-default-config`).
 #include "libdem/bonds/bond_config.hpp"
 #include "libdem/core/config.hpp"
+#include "libdem/solver/contact_law.hpp"
+#include "libdem/solver/integrator.hpp"
 #include "libdem/solver/kinematics.hpp"
 #include "libdem/scene/load_rate_controller.hpp"
 #include "libdem/scene/uniaxial_test.hpp"
@@ -19,8 +21,15 @@ namespace dem {
 // takes 3.0–3.2× fewer steps (and CPU time) than the paper's Δt = 5e-7 s with
 // Gear 6, with errors ≤ 4e-5 in the peak stress and ≤ 0.33 % over the curve;
 // the measured limit there is 2.0× the estimate (1.74× on a square lattice).
-inline constexpr const char* kDefaultScheme = "verlet";
+inline constexpr Scheme kDefaultScheme = Scheme::verlet;
 inline constexpr double kDefaultDtFraction = 1.4;
+
+// run.regime: what the answer sought is (auto: quasi_static for the uniaxial test, else dynamic).
+enum class Regime { automatic, quasi_static, dynamic };
+// What a run does past a limit (stability.energy_action, quasi_static.action).
+enum class LimitAction { warn, stop };
+// loading.rate_control (load_rate_controller.hpp).
+enum class RateControl { off, kinetic_share };
 
 struct SceneConfig {
   std::string mesh_file;           // particle mesh (.vtp from dem-mesh)
@@ -30,14 +39,14 @@ struct SceneConfig {
   double damping_normal = 0.0;     // γ_n, 1/s
   double damping_tangential = 0.0; // γ_t, 1/s
   double friction = 0.0;           // μ
-  std::string tangential_model = "viscous";
+  TangentialModel tangential_model = TangentialModel::viscous;
   double tangential_stiffness = 0.0; // N/m²
   bool rotation_in_relative_velocity = false;
   bool tension_cutoff = false;
   double skin = 0.0;               // m, 0 = auto
   bool skip_intact_bonded = true;
   std::vector<double> gravity{0.0, 0.0}; // m/s²
-  std::string integrator = kDefaultScheme;
+  Scheme integrator = kDefaultScheme;
   double dt = 0.0;                 // s (0: use dt_fraction)
   double dt_fraction = kDefaultDtFraction; // of the integrator's Δt_crit
   double end_time = 0.0;           // s
@@ -46,16 +55,16 @@ struct SceneConfig {
   // Particle damping (damping.hpp) and the regime it is allowed in.
   double damping_local = 0.0;      // α of Cundall's local damping, [0, 1)
   double damping_viscous = 0.0;    // c of mass-proportional damping, 1/s
-  std::string regime = "auto";     // auto | quasi_static | dynamic (auto: quasi_static for the uniaxial test)
+  Regime regime = Regime::automatic;
   // Quasi-static check (docs/time-to-solution.md): kinetic energy over the
   // stored elastic energy above this (at a history row, once past the
   // loading ramp) leaves the quasi-static regime; 0: off.
   double quasi_static_kinetic_limit = 0.0;
-  std::string quasi_static_action = "warn"; // warn | stop
-  std::string rate_control = "off";         // off | kinetic_share (load_rate_controller.hpp)
+  LimitAction quasi_static_action = LimitAction::warn;
+  RateControl rate_control = RateControl::off;
   LoadRateSettings load_rate;
   double energy_tolerance = 0.01; // ledger error / energy scale above which a run is flagged
-  std::string energy_action = "warn"; // warn | stop (as unstable) once past energy_tolerance
+  LimitAction energy_action = LimitAction::warn; // stop: as unstable once past energy_tolerance
   double stop_kinetic_energy = 0.0; // J/m, 0 = off
   double stop_min_time = 0.0;       // s
   std::string run_dir;

@@ -26,11 +26,11 @@ SolverSettings settings_of(const SceneConfig& c) {
   s.contact.damping_normal = c.damping_normal;
   s.contact.damping_tangential = c.damping_tangential;
   s.contact.friction = c.friction;
-  s.contact.tangential = c.tangential_model == "spring" ? TangentialModel::spring : TangentialModel::viscous;
+  s.contact.tangential = c.tangential_model;
   s.contact.tangential_stiffness = c.tangential_stiffness;
   s.contact.rotation_in_relative_velocity = c.rotation_in_relative_velocity;
   s.contact.tension_cutoff = c.tension_cutoff;
-  s.scheme = scheme_from_name(c.integrator);
+  s.scheme = c.integrator;
   s.gravity = {c.gravity[0], c.gravity[1]};
   s.skin = c.skin;
   s.skip_intact_bonded = c.skip_intact_bonded;
@@ -284,10 +284,11 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
 #else
   const char* simd = "portable";
 #endif
+  const std::string integrator = scheme_name(cfg.integrator);
   std::printf("%s: %zu particles, %zu bonds, integrator %s, SIMD %s\n", tool_name.c_str(), s.particle_count(),
-              s.bonds() ? s.bonds()->size() : std::size_t{0}, cfg.integrator.c_str(), simd);
+              s.bonds() ? s.bonds()->size() : std::size_t{0}, integrator.c_str(), simd);
   std::printf("%s: estimated critical time step of %s %.4g s (2/omega_max = %.4g s); dt = %.4g s; dt/dt_crit = %.4g\n",
-              tool_name.c_str(), cfg.integrator.c_str(), dt_crit, s.oscillator_time_step(), s.time_step(),
+              tool_name.c_str(), integrator.c_str(), dt_crit, s.oscillator_time_step(), s.time_step(),
               s.time_step() / dt_crit);
   {
     // What limits Δt (docs/time-to-solution.md): the particles whose ω_i is
@@ -302,7 +303,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
   }
   std::fflush(stdout);
 
-  const bool rate_control = cfg.rate_control != "off";
+  const bool rate_control = cfg.rate_control != RateControl::off;
   if (rate_control) s.activate_load_clock();
   const bool quasi_static = scene_is_quasi_static(cfg);
   // The quasi-static check starts after the loading ramp (while the boundary
@@ -424,7 +425,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
       if (!ledger_warned) {
         const double error = s.energy().balance_error(), scale = s.energy_scale();
         const std::string w = energy_balance_warning(error, scale, cfg.energy_tolerance);
-        if (!w.empty() && cfg.energy_action == "stop") {
+        if (!w.empty() && cfg.energy_action == LimitAction::stop) {
           char why[256];
           std::snprintf(why, sizeof why,
                         "step %zu (t = %.6g s): energy balance off by %.3g %% of the energy put in and taken out "
@@ -451,7 +452,7 @@ int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, 
                         "step %zu (t = %.6g s): left the quasi-static regime: fluctuating kinetic energy %.3g of the "
                         "stored elastic energy (quasi_static.kinetic_limit = %.3g); load more slowly or damp more",
                         step, s.time(), share, cfg.quasi_static_kinetic_limit);
-          if (cfg.quasi_static_action == "stop") stop_unstable(why);
+          if (cfg.quasi_static_action == LimitAction::stop) stop_unstable(why);
           regime_warning = std::string("warning: ") + why + "\n";
           history.text += "# " + regime_warning; // also says it in the file, and survives a restart
           if (progress) std::fprintf(stderr, "\n");

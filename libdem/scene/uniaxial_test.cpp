@@ -11,26 +11,40 @@ namespace dem {
 
 using config::Range;
 
+namespace {
+const char* platen_name(Platen p) {
+  switch (p) {
+  case Platen::unrestricted: return "unrestricted";
+  case Platen::restricted: return "restricted";
+  case Platen::friction: return "friction";
+  }
+  return "?";
+}
+} // namespace
+
 void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c) {
   s.boolean("uniaxial.enabled", &c.enabled,
             "uniaxial tension/compression test of a plate (paper §4.4): adds the groups 'bottom' and 'top' and the "
             "strain, stress and gauge columns of history.csv");
-  s.text("uniaxial.load", &c.load, "direction of the load", {"tension", "compression"});
-  s.text("uniaxial.drive", &c.drive,
-         "symmetric: top and bottom rows move apart/together at half the velocity each; one_sided: the top row moves, "
-         "the bottom row is held in y",
-         {"symmetric", "one_sided"});
-  s.text("uniaxial.platen", &c.platen,
-         "unrestricted: boundary particles free sideways and in rotation (teflon/brush platens); restricted: sideways "
-         "motion and rotation fixed (high-friction platens); friction: in between, Coulomb friction "
-         "uniaxial.platen_friction of the platen on each boundary particle (rotation free)",
-         {"unrestricted", "restricted", "friction"});
-  s.text("uniaxial.platen_rotation", &c.platen_rotation,
-         "fixed: each boundary row moves as a whole without turning (the paper's strain-driven rows: non-rotating "
-         "platens); free: hinged platens that turn freely about the row's mass centre, so they transmit no moment "
-         "(history.csv gains rotation_top, rotation_bottom); needs platen restricted (glued: the row's particles turn with "
-         "the platen)",
-         {"fixed", "free"});
+  s.choice("uniaxial.load", &c.load, {{"tension", UniaxialLoad::tension}, {"compression", UniaxialLoad::compression}},
+           "direction of the load");
+  s.choice(
+      "uniaxial.drive", &c.drive, {{"symmetric", UniaxialDrive::symmetric}, {"one_sided", UniaxialDrive::one_sided}},
+      "symmetric: top and bottom rows move apart/together at half the velocity each; one_sided: the top row moves, "
+      "the bottom row is held in y");
+  s.choice(
+      "uniaxial.platen", &c.platen,
+      {{"unrestricted", Platen::unrestricted}, {"restricted", Platen::restricted}, {"friction", Platen::friction}},
+      "unrestricted: boundary particles free sideways and in rotation (teflon/brush platens); restricted: sideways "
+      "motion and rotation fixed (high-friction platens); friction: in between, Coulomb friction "
+      "uniaxial.platen_friction of the platen on each boundary particle (rotation free)");
+  s.choice(
+      "uniaxial.platen_rotation", &c.platen_rotation,
+      {{"fixed", PlatenRotation::fixed}, {"free", PlatenRotation::free}},
+      "fixed: each boundary row moves as a whole without turning (the paper's strain-driven rows: non-rotating "
+      "platens); free: hinged platens that turn freely about the row's mass centre, so they transmit no moment "
+      "(history.csv gains rotation_top, rotation_bottom); needs platen restricted (glued: the row's particles turn with "
+      "the platen)");
   s.real("uniaxial.platen_friction", &c.platen_friction, "1",
          "platen = friction: Coulomb coefficient mu between platen and boundary particles, |F_x| <= mu |N| with N the "
          "platen's normal force on the particle (0: unrestricted, large: restricted)",
@@ -70,23 +84,25 @@ void validate_uniaxial_config(const config::Schema& s, const UniaxialConfig& c, 
   if (c.ramp_time > end_time)
     s.fail("uniaxial.ramp_time", "the ramp (" + std::to_string(c.ramp_time) + " s) is longer than the run (time.end = " +
                                      std::to_string(end_time) + " s)");
-  const double sign = c.load == "tension" ? 1.0 : -1.0;
+  const double sign = c.load == UniaxialLoad::tension ? 1.0 : -1.0;
   if (c.stop_strain * sign < 0.0)
-    s.fail("uniaxial.stop_strain", std::string("has the wrong sign for ") + c.load + " (" +
-                                       (sign > 0 ? "must be positive" : "must be negative") + ")");
-  if (c.platen == "friction" && !(c.platen_friction > 0.0))
+    s.fail("uniaxial.stop_strain", std::string("has the wrong sign for ") + (sign > 0 ? "tension" : "compression") +
+                                       " (" + (sign > 0 ? "must be positive" : "must be negative") + ")");
+  if (c.platen == Platen::friction && !(c.platen_friction > 0.0))
     s.fail("uniaxial.platen_friction", "must be positive for platen = friction (0 is the unrestricted platen)");
-  if (c.platen != "friction" && c.platen_friction > 0.0)
-    s.fail("uniaxial.platen_friction", "is set but uniaxial.platen is '" + c.platen + "' (use platen: friction)");
+  if (c.platen != Platen::friction && c.platen_friction > 0.0)
+    s.fail("uniaxial.platen_friction",
+           std::string("is set but uniaxial.platen is '") + platen_name(c.platen) + "' (use platen: friction)");
   // Turning platens at both ends leave the specimen free to turn as a rigid
   // body unless the rows are held sideways. Friction holds them only up to
   // μ|N|, which vanishes at the start and after the failure: measured on the
   // 40 × 20 cm tension plate with μ = 0.05, two of five specimens turned by
   // 0.04 rad as a whole and one's energy balance error grew exponentially to
   // 3 % of the work (docs/uniaxial.md). So only glued rows may turn.
-  if (c.platen_rotation == "free" && c.platen != "restricted")
-    s.fail("uniaxial.platen_rotation", "free (hinged platens) needs the rows held sideways: platen restricted (glued); "
-                                       "with " + c.platen + " rows the specimen could turn as a rigid body");
+  if (c.platen_rotation == PlatenRotation::free && c.platen != Platen::restricted)
+    s.fail("uniaxial.platen_rotation",
+           std::string("free (hinged platens) needs the rows held sideways: platen restricted (glued); with ") +
+               platen_name(c.platen) + " rows the specimen could turn as a rigid body");
   for (const GroupConfig& g : user_groups)
     if (g.name == "top" || g.name == "bottom")
       s.fail("groups", "group name '" + g.name + "' is taken by the uniaxial test's boundary rows");
@@ -102,34 +118,34 @@ SpecimenBox specimen_box(const Particles& p) {
 }
 
 std::vector<GroupConfig> uniaxial_groups(const UniaxialConfig& c, double height) {
-  const double sign = c.load == "tension" ? 1.0 : -1.0;
+  const double sign = c.load == UniaxialLoad::tension ? 1.0 : -1.0;
   const double v = c.strain_rate * height; // relative velocity of the rows
-  const bool symmetric = c.drive == "symmetric";
+  const bool symmetric = c.drive == UniaxialDrive::symmetric;
   std::vector<GroupConfig> out(2);
   for (int k = 0; k < 2; ++k) {
     GroupConfig& g = out[static_cast<std::size_t>(k)];
     const bool top = k == 1;
     g.name = top ? "top" : "bottom";
-    g.select = "side";
-    g.side = g.name;
+    g.select = GroupSelect::side;
+    g.side = top ? SpecimenSide::top : SpecimenSide::bottom;
     g.side_depth = c.row_depth;
     const double vy = (top ? 1.0 : -1.0) * sign * (symmetric ? 0.5 * v : (top ? v : 0.0));
     if (!top && !symmetric) {
-      g.y.mode = "fixed";
+      g.y.mode = DofMode::fixed;
     } else {
-      g.y.mode = "velocity";
+      g.y.mode = DofMode::velocity;
       g.y.velocity = vy;
       g.y.ramp_time = c.ramp_time;
     }
-    if (c.platen == "restricted") g.x.mode = g.rotation.mode = "fixed";
-    if (c.platen == "friction") g.platen_friction = c.platen_friction, g.platen_stiffness = c.platen_stiffness;
-    g.platen_hinge = c.platen_rotation == "free";
+    if (c.platen == Platen::restricted) g.x.mode = g.rotation.mode = DofMode::fixed;
+    if (c.platen == Platen::friction) g.platen_friction = c.platen_friction, g.platen_stiffness = c.platen_stiffness;
+    g.platen_hinge = c.platen_rotation == PlatenRotation::free;
   }
   return out;
 }
 
 UniaxialMonitor::UniaxialMonitor(const UniaxialConfig& c, const Solver& s, const config::Schema& schema)
-    : cfg_(c), sign_(c.load == "tension" ? 1.0 : -1.0), box_(specimen_box(s.particles())) {
+    : cfg_(c), sign_(c.load == UniaxialLoad::tension ? 1.0 : -1.0), box_(specimen_box(s.particles())) {
   const auto& groups = s.groups();
   bool found_top = false, found_bottom = false;
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -234,7 +250,8 @@ std::string UniaxialMonitor::header_comments() const {
   std::string out;
   char buf[160];
   std::snprintf(buf, sizeof buf, "# uniaxial %s: width W = %.6g m, height L0 = %.6g m, gauge length l_me = %.6g m\n",
-                cfg_.load.c_str(), box_.width(), box_.height(), cfg_.gauge_length);
+                cfg_.load == UniaxialLoad::tension ? "tension" : "compression", box_.width(), box_.height(),
+                cfg_.gauge_length);
   out += buf;
   for (std::size_t k = 0; k < width_gauges_; ++k) {
     std::snprintf(buf, sizeof buf, "# gauge_%zu: y0 = %.6g m, y1 = %.6g m\n", k, gauges_[k].y0, gauges_[k].y1);
@@ -264,7 +281,7 @@ std::string UniaxialMonitor::columns() const {
   for (std::size_t g = 0; g < width_gauges_; ++g) add(g, "_inelastic [m]");
   for (std::size_t g = width_gauges_; g < gauges_.size(); ++g) add(g, " [m]");
   for (std::size_t g = width_gauges_; g < gauges_.size(); ++g) add(g, "_inelastic [m]");
-  if (cfg_.platen_rotation == "free") out += ",rotation_top [rad],rotation_bottom [rad]";
+  if (cfg_.platen_rotation == PlatenRotation::free) out += ",rotation_top [rad],rotation_bottom [rad]";
   return out;
 }
 
@@ -324,7 +341,7 @@ std::string UniaxialMonitor::row(const Solver& s) {
   for (std::size_t k = 0; k < width_gauges_; ++k) out += fmt(inelastic(k));
   for (std::size_t k = width_gauges_; k < gauges_.size(); ++k) out += fmt(elong_[k]);
   for (std::size_t k = width_gauges_; k < gauges_.size(); ++k) out += fmt(inelastic(k));
-  if (cfg_.platen_rotation == "free")
+  if (cfg_.platen_rotation == PlatenRotation::free)
     out += fmt(s.groups()[top_].hinge_angle) + fmt(s.groups()[bottom_].hinge_angle);
   return out;
 }

@@ -55,12 +55,19 @@ namespace dem {
 
 class Solver;
 
+enum class UniaxialLoad { tension, compression };
+// symmetric: both rows move; one_sided: the top row moves, the bottom row is held in y.
+enum class UniaxialDrive { symmetric, one_sided };
+enum class Platen { unrestricted, restricted, friction };
+// fixed: the rows do not turn (paper); free: hinged platens.
+enum class PlatenRotation { fixed, free };
+
 struct UniaxialConfig {
   bool enabled = false;
-  std::string load = "tension";        // tension | compression
-  std::string drive = "symmetric";     // symmetric | one_sided
-  std::string platen = "unrestricted"; // unrestricted | restricted | friction
-  std::string platen_rotation = "fixed"; // fixed: the rows do not turn (paper); free: hinged platens
+  UniaxialLoad load = UniaxialLoad::tension;
+  UniaxialDrive drive = UniaxialDrive::symmetric;
+  Platen platen = Platen::unrestricted;
+  PlatenRotation platen_rotation = PlatenRotation::fixed;
   double strain_rate = 0.0;            // 1/s, magnitude of the final nominal strain rate
   double ramp_time = 0.0;              // s
   double row_depth = 0.0;              // m: boundary-row selection depth (group side_depth)

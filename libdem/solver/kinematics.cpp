@@ -46,12 +46,6 @@ double VelocityProfile::displacement(double time) const {
 
 namespace {
 
-DofMode mode_of(const DofRule& r) {
-  if (r.mode == "fixed") return DofMode::fixed;
-  if (r.mode == "velocity") return DofMode::velocity;
-  return DofMode::free;
-}
-
 VelocityProfile profile_of(const DofRule& r, const std::string& key) {
   if (r.history.empty()) return VelocityProfile::ramp(r.velocity, r.ramp_time);
   if (r.history.size() % 2 != 0)
@@ -73,9 +67,9 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
   Group g;
   g.name = cfg.name;
   const std::size_t n = p.count;
-  if (cfg.select == "all") {
+  if (cfg.select == GroupSelect::all) {
     for (std::size_t i = 0; i < n; ++i) g.members.push_back(static_cast<std::uint32_t>(i));
-  } else if (cfg.select == "ids") {
+  } else if (cfg.select == GroupSelect::ids) {
     const auto count = static_cast<double>(n);
     for (double d : cfg.ids) {
       // Negative ids count from the end (−1 is the last particle): platens
@@ -88,7 +82,7 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
     }
     std::sort(g.members.begin(), g.members.end());
     g.members.erase(std::unique(g.members.begin(), g.members.end()), g.members.end());
-  } else if (cfg.select == "region") {
+  } else if (cfg.select == GroupSelect::region) {
     if (cfg.region.size() != 4 || !(cfg.region[2] > cfg.region[0]) || !(cfg.region[3] > cfg.region[1]))
       throw Error(ExitCode::bad_config, key + ".region: needs xmin, ymin, xmax, ymax with xmax > xmin, ymax > ymin");
     for (std::size_t i = 0; i < n; ++i)
@@ -104,9 +98,9 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
     const double tol = std::max(cfg.side_depth, 1e-9 * std::max(hi[0] - lo[0], hi[1] - lo[1]));
     for (std::size_t i = 0; i < n; ++i) {
       bool on = false;
-      if (cfg.side == "bottom") on = p.box[4 * i + 1] <= lo[1] + tol;
-      else if (cfg.side == "top") on = p.box[4 * i + 3] >= hi[1] - tol;
-      else if (cfg.side == "left") on = p.box[4 * i] <= lo[0] + tol;
+      if (cfg.side == SpecimenSide::bottom) on = p.box[4 * i + 1] <= lo[1] + tol;
+      else if (cfg.side == SpecimenSide::top) on = p.box[4 * i + 3] >= hi[1] - tol;
+      else if (cfg.side == SpecimenSide::left) on = p.box[4 * i] <= lo[0] + tol;
       else on = p.box[4 * i + 2] >= hi[0] - tol;
       if (on) g.members.push_back(static_cast<std::uint32_t>(i));
     }
@@ -115,7 +109,7 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
   const DofRule* rules[3] = {&cfg.x, &cfg.y, &cfg.rotation};
   const char* names[3] = {"x", "y", "rotation"};
   for (int c = 0; c < 3; ++c) {
-    g.mode[c] = mode_of(*rules[c]);
+    g.mode[c] = rules[c]->mode;
     if (g.mode[c] == DofMode::velocity) g.profile[c] = profile_of(*rules[c], key + "." + names[c]);
   }
   if (cfg.force.size() != 3) throw Error(ExitCode::bad_config, key + ".force: needs three numbers fx, fy, moment");
@@ -126,7 +120,7 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
       throw Error(ExitCode::bad_config, key + ": platen friction needs a free x and a prescribed y");
     if (!(cfg.platen_stiffness > 0.0)) throw Error(ExitCode::bad_config, key + ": platen friction needs a stiffness");
     g.friction = cfg.platen_friction;
-    const bool top = cfg.side == "top";
+    const bool top = cfg.side == SpecimenSide::top;
     for (std::uint32_t i : g.members) {
       g.friction_stiffness.push_back(cfg.platen_stiffness * p.diameter[i]);
       // The face the platen touches: the particle's lowest (bottom) or

@@ -34,19 +34,23 @@ enum class DofMode : std::uint8_t { free = 0, fixed = 1, velocity = 2 };
 
 // One dof's rule in the scene config.
 struct DofRule {
-  std::string mode = "free";       // free | fixed | velocity
+  DofMode mode = DofMode::free;
   double velocity = 0.0;           // final velocity, m/s or rad/s
   double ramp_time = 0.0;          // s, linear rise from 0
   std::vector<double> history;     // t0, v0, t1, v1, … (overrides velocity/ramp_time)
 };
 
+// How a group chooses its particles.
+enum class GroupSelect { ids, region, side, all };
+enum class SpecimenSide { top, bottom, left, right };
+
 // A group as written in the scene config (`groups:` list item).
 struct GroupConfig {
   std::string name = "group";
-  std::string select = "side";     // ids | region | side | all
+  GroupSelect select = GroupSelect::side;
   std::vector<double> ids;         // particle ids (integers)
   std::vector<double> region;      // xmin, ymin, xmax, ymax: centres inside
-  std::string side = "bottom";     // top | bottom | left | right
+  SpecimenSide side = SpecimenSide::bottom;
   double side_depth = 0.0;         // m; a vertex within this of the side (0: touching it)
   DofRule x, y, rotation;
   std::vector<double> force{0.0, 0.0, 0.0}; // total external force fx, fy (N/m) and moment (N) on the group

@@ -326,7 +326,7 @@ struct LoadedGrid {
   ParticleMesh mesh = testing::perturbed_grid(60, 50, 0.01, 0.15, 5); // 5890 beams: above the serial cut-off
   BeamConfig cfg = [] {
     BeamConfig c = material();
-    c.threshold_distribution = "weibull";
+    c.threshold_distribution = ThresholdDistribution::weibull;
     c.weibull_modulus = 3.0;
     return c;
   }();
@@ -401,7 +401,7 @@ TEST_CASE("threshold distributions: fixed, uniform within its bounds, Weibull wi
     BeamBondModel fixed(mesh, c, 4);
     for (std::size_t b = 0; b < fixed.size(); ++b) REQUIRE(fixed.eps_threshold(b) == c.eps_th);
   }
-  c.threshold_distribution = "uniform";
+  c.threshold_distribution = ThresholdDistribution::uniform;
   c.scatter = 0.2;
   BeamBondModel uni(mesh, c, 4);
   double mean = 0;
@@ -413,7 +413,7 @@ TEST_CASE("threshold distributions: fixed, uniform within its bounds, Weibull wi
   // 3120 draws of a uniform with sd 0.2/√3: the mean's sd is 0.0021·θ_th.
   CHECK(mean == Approx(c.theta_th).epsilon(0.01));
 
-  c.threshold_distribution = "weibull";
+  c.threshold_distribution = ThresholdDistribution::weibull;
   c.weibull_modulus = 4.0;
   BeamBondModel wb(mesh, c, 4);
   std::size_t below_scale = 0;

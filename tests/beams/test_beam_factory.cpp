@@ -39,9 +39,9 @@ TEST_CASE("the beam and interface models see the same bonds", "[beams]") {
   BondConfig cfg;
   declare_bond_config(s, cfg);
   const ParticleMesh mesh = testing::perturbed_grid(6, 5, 0.01, 0.1, 3);
-  cfg.model = "beam";
+  cfg.model = BondModelKind::beam;
   auto beams = make_bond_model(mesh, cfg, 1);
-  cfg.model = "interface";
+  cfg.model = BondModelKind::interface;
   cfg.interface.allow_snap_back = true;
   auto interfaces = make_bond_model(mesh, cfg, 1);
   REQUIRE(beams->size() == interfaces->size());

@@ -28,17 +28,17 @@ PushRun push_history(std::unique_ptr<BondModel> bonds, const ParticleMesh& mesh,
   Particles p = make_particles(mesh, 2500.0, position);
   GroupConfig fixed;
   fixed.name = "master";
-  fixed.select = "ids";
+  fixed.select = GroupSelect::ids;
   fixed.ids = {0};
-  fixed.x.mode = fixed.y.mode = fixed.rotation.mode = "fixed";
+  fixed.x.mode = fixed.y.mode = fixed.rotation.mode = DofMode::fixed;
   GroupConfig pushed;
   pushed.name = "slave";
-  pushed.select = "ids";
+  pushed.select = GroupSelect::ids;
   pushed.ids = {1};
-  pushed.x.mode = "velocity";
+  pushed.x.mode = DofMode::velocity;
   pushed.x.velocity = -0.1;
   pushed.x.ramp_time = 5e-5;
-  pushed.y.mode = pushed.rotation.mode = "fixed";
+  pushed.y.mode = pushed.rotation.mode = DofMode::fixed;
   std::vector<Group> groups{resolve_group(fixed, "groups[0]", p, position),
                             resolve_group(pushed, "groups[1]", p, position)};
   SolverSettings settings;
@@ -113,12 +113,12 @@ TEST_CASE("in the solver the beam's stored energy balances the work done on it",
     Particles p = make_particles(mesh, 2500.0, position);
     GroupConfig fixed;
     fixed.name = "master";
-    fixed.select = "ids";
+    fixed.select = GroupSelect::ids;
     fixed.ids = {0};
-    fixed.x.mode = fixed.y.mode = fixed.rotation.mode = "fixed";
+    fixed.x.mode = fixed.y.mode = fixed.rotation.mode = DofMode::fixed;
     GroupConfig loaded;
     loaded.name = "slave";
-    loaded.select = "ids";
+    loaded.select = GroupSelect::ids;
     loaded.ids = {1};
     loaded.force = {4.0e3, 1.0e3, 0.0}; // N/m: below the breaking load even with dynamic overshoot
     std::vector<Group> groups{resolve_group(fixed, "groups[0]", p, position),

@@ -18,7 +18,7 @@ inline ParticleMesh square_grid(int nx, int ny, double a) {
 // The paper's §4 set without scatter.
 inline BondConfig paper_bonds(long long n_ip) {
   BondConfig c;
-  c.model = "interface";
+  c.model = BondModelKind::interface;
   c.n_ip = n_ip;
   c.interface.scatter = 0.0;
   return c;

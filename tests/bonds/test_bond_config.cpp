@@ -88,7 +88,7 @@ TEST_CASE("snapping interfaces are counted and refused unless allowed", "[bonds]
   cfg.interface.G_fn = 0.61;
   CHECK_NOTHROW(make_bond_model(mesh, cfg, 1));
   // Model "none" builds nothing.
-  cfg.model = "none";
+  cfg.model = BondModelKind::none;
   CHECK(make_bond_model(mesh, cfg, 1) == nullptr);
 }
 
@@ -116,7 +116,7 @@ TEST_CASE("the paper's §4 material snippet loads and matches the defaults", "[b
   declare_bond_config(schema, cfg);
   REQUIRE_NOTHROW(schema.load_file(path, {}));
   validate_bond_config(schema, cfg);
-  CHECK(cfg.model == "interface");
+  CHECK(cfg.model == BondModelKind::interface);
   const BondConfig def;
   CHECK(cfg.interface.k_n == def.interface.k_n);
   CHECK(cfg.interface.k_t == def.interface.k_t);

@@ -24,9 +24,9 @@ constexpr double rho = 2500.0; // kg/m³
 GroupConfig fixed_group(std::vector<double> ids) {
   GroupConfig g;
   g.name = "fixed";
-  g.select = "ids";
+  g.select = GroupSelect::ids;
   g.ids = std::move(ids);
-  g.x.mode = g.y.mode = g.rotation.mode = "fixed";
+  g.x.mode = g.y.mode = g.rotation.mode = DofMode::fixed;
   return g;
 }
 
@@ -66,10 +66,10 @@ TEST_CASE("a fully softened interface then compressed behaves exactly like a nev
   const ParticleMesh mesh = square_grid(2, 1, a);
   GroupConfig pull;
   pull.name = "pull";
-  pull.select = "ids";
+  pull.select = GroupSelect::ids;
   pull.ids = {1};
-  pull.x.mode = pull.y.mode = "velocity";
-  pull.rotation.mode = "fixed";
+  pull.x.mode = pull.y.mode = DofMode::velocity;
+  pull.rotation.mode = DofMode::fixed;
   const double t1 = 150e-6, t2 = 400e-6;
   const double tr = 20e-6; // smooth reversal (the solver's energy check rejects velocity jumps)
   pull.x.history = {0.0, 1.0, t1, 1.0, t1 + tr, -1.0, t2, -1.0};
@@ -131,12 +131,12 @@ TEST_CASE("a row of particles pulled apart localises in one interface that dissi
 
   GroupConfig pull;
   pull.name = "pull";
-  pull.select = "ids";
+  pull.select = GroupSelect::ids;
   pull.ids = {static_cast<double>(n - 1)};
-  pull.x.mode = "velocity";
+  pull.x.mode = DofMode::velocity;
   pull.x.velocity = 0.05;
   pull.x.ramp_time = 2e-4;
-  pull.y.mode = pull.rotation.mode = "fixed";
+  pull.y.mode = pull.rotation.mode = DofMode::fixed;
   ContactLaw contact;
   contact.stiffness = 1e9;
   Solver s = make_solver(mesh, {fixed_group({0}), pull}, std::move(bonds), contact);

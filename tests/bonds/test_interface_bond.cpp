@@ -255,7 +255,7 @@ TEST_CASE("strength scatter: uniform within ±a, reproducible from the seed", "[
   CHECK(std::abs(sum / n / 1.2e6 - 1.0) < 4 * 0.1 / std::sqrt(3.0 * n));
   // Fracture energy is kept: the plastic range scales with 1/σ^max.
   CHECK(m1.law(0).du_n_plastic * m1.law(0).sigma_n_max == Approx(2 * 59.4).epsilon(1e-12));
-  cfg.interface.scatter_mode = "independent";
+  cfg.interface.scatter_mode = ScatterMode::independent;
   InterfaceBondModel mi(mesh, cfg, 2024);
   CHECK(mi.law(0).sigma_n_max != mi.law(0).sigma_t_max);
   // The portable mapping to [0, 1).

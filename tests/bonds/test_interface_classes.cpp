@@ -192,9 +192,9 @@ TEST_CASE("classes: matrix-only meshes give exactly the single-set results", "[b
   BondConfig off = paper_bonds(4);
   off.interface.scatter = 0.1;
   BondConfig on = off;
-  on.classes.mode = "on";
-  on.classes.phases.matrix = {off.interface.k_n,         off.interface.k_t,  off.interface.sigma_n_max,
-                              off.interface.sigma_t_max, off.interface.G_fn, off.interface.G_ft};
+  on.phases.mode = PhasesMode::on;
+  on.phases.matrix = {off.interface.k_n,         off.interface.k_t,  off.interface.sigma_n_max,
+                      off.interface.sigma_t_max, off.interface.G_fn, off.interface.G_ft};
   {
     const InterfaceBondModel m(mesh, off, 5);
     CHECK(!m.classes_in_use());
@@ -211,7 +211,7 @@ TEST_CASE("classes: matrix-only meshes give exactly the single-set results", "[b
   // Mode off on a phased mesh ignores the phases.
   const InterfaceBondModel plain(phased_row(), paper_bonds(2), 1);
   BondConfig forced_off = paper_bonds(2);
-  forced_off.classes.mode = "off";
+  forced_off.phases.mode = PhasesMode::off;
   const InterfaceBondModel ignored(phased_row(), forced_off, 1);
   CHECK(!ignored.classes_in_use());
   CHECK(ignored.law(2).sigma_n_max == 1.2e6);
@@ -260,14 +260,14 @@ TEST_CASE("classes: scatter on top of each class's mean stays reproducible", "[b
 TEST_CASE("classes: the paper's §5 set loads, and no class snaps back for 1-10 cm edges", "[bonds][classes][config]") {
   const BondConfig cfg = paper_s5();
   const PhaseParameters def;
-  CHECK(cfg.classes.mode == "auto");
-  CHECK(cfg.classes.phases.matrix.k_n == def.matrix.k_n);
-  CHECK(cfg.classes.phases.matrix.sigma_n_max == def.matrix.sigma_n_max);
-  CHECK(cfg.classes.phases.matrix.G_ft == def.matrix.G_ft);
-  CHECK(cfg.classes.phases.aggregate_ratios.sigma_n == 100.0);
-  CHECK(cfg.classes.phases.interface_ratios.k_t == 0.4);
-  CHECK(cfg.classes.phases.G_ft_aggregate == Approx(def.G_ft_aggregate).epsilon(1e-14));
-  CHECK(cfg.classes.phases.G_fn_interface == Approx(def.G_fn_interface).epsilon(1e-14));
+  CHECK(cfg.phases.mode == PhasesMode::automatic);
+  CHECK(cfg.phases.matrix.k_n == def.matrix.k_n);
+  CHECK(cfg.phases.matrix.sigma_n_max == def.matrix.sigma_n_max);
+  CHECK(cfg.phases.matrix.G_ft == def.matrix.G_ft);
+  CHECK(cfg.phases.aggregate_ratios.sigma_n == 100.0);
+  CHECK(cfg.phases.interface_ratios.k_t == 0.4);
+  CHECK(cfg.phases.G_ft_aggregate == Approx(def.G_ft_aggregate).epsilon(1e-14));
+  CHECK(cfg.phases.G_fn_interface == Approx(def.G_fn_interface).epsilon(1e-14));
   CHECK(cfg.interface.scatter == 0.1);
   // Snap-back (G_f ≤ ½ σ^max u*, u* = σ^max h / k) happens for h ≥ 2 G_f k / σ_max²;
   // the tightest class is (a) in shear: 2·59880·1.68e10/(1.2e8·1.1)² = 0.115 m.

@@ -18,7 +18,7 @@ struct Demo {
   double width = 0.4;
   long long count = 10;
   bool flag = false;
-  std::string mode = "fast";
+  enum class Mode { fast, slow } mode = Mode::fast;
   std::vector<double> list{1.0, 2.0};
   std::vector<Item> items;
 };
@@ -26,7 +26,7 @@ void declare(Schema& s, Demo& d) {
   s.real("domain.width", &d.width, "m", "specimen width", Range::greater_than(0));
   s.integer("count", &d.count, "particle count", Range::at_least(1));
   s.boolean("flag", &d.flag, "a switch");
-  s.text("mode", &d.mode, "run mode", {"fast", "slow"});
+  s.choice("mode", &d.mode, {{"fast", Demo::Mode::fast}, {"slow", Demo::Mode::slow}}, "run mode");
   s.real_list("list", &d.list, "m", "some lengths");
   s.list<Item>("items", &d.items, "named values", [](Schema& is, Item& it) {
     is.text("name", &it.name, "item name");
@@ -67,7 +67,7 @@ TEST_CASE("config: the default is the field's value at declaration, and declarin
   Schema s;
   declare(s, d);
   CHECK(d.width == 0.3);
-  CHECK(d.mode == "fast");
+  CHECK(d.mode == Demo::Mode::fast);
   CHECK(s.print_defaults().find("  width: 0.3  # [m] specimen width\n") != std::string::npos);
   s.load_text("domain:\n  width: 0.25\nitems:\n  - value: 3\n", "t.yaml");
   // The documented defaults stay those of the declaration; the resolved config has the values.
@@ -132,7 +132,7 @@ TEST_CASE("config: include loads other files first and the includer overrides", 
   s.load_file(dir + "/main.yaml", {});
   CHECK(d.width == 0.75); // from the included file
   CHECK(d.count == 9);    // the includer wins
-  CHECK(d.mode == "slow");
+  CHECK(d.mode == Demo::Mode::slow);
   CHECK(s.where("count").file == dir + "/main.yaml");
   CHECK(s.where("domain.width").file == dir + "/sub/base.yaml");
 

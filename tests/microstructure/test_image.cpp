@@ -22,7 +22,7 @@ std::string make_p5(int w, int h, F grey) {
   return s;
 }
 
-const std::vector<GreyLevel> kLevels{{0, "matrix"}, {255, "aggregate"}};
+const std::vector<GreyLevel> kLevels{{0, Phase::matrix}, {255, Phase::aggregate}};
 
 } // namespace
 

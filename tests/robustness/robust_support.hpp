@@ -24,9 +24,9 @@ inline std::unique_ptr<Solver> settle_solver(std::size_t nx, std::size_t ny, std
   Particles p = make_particles(mesh, 2500.0, pos);
   GroupConfig walls;
   walls.name = "walls";
-  walls.select = "ids";
+  walls.select = GroupSelect::ids;
   walls.ids = {0, 1, 2};
-  walls.x.mode = walls.y.mode = walls.rotation.mode = "fixed";
+  walls.x.mode = walls.y.mode = walls.rotation.mode = DofMode::fixed;
   std::vector<Group> groups{resolve_group(walls, "walls", p, pos)};
   SolverSettings s;
   s.contact.stiffness = 1e8;

@@ -194,8 +194,8 @@ TEST_CASE("results are bit-identical for 1 and 2 threads", "[solver][dynamics]")
     SolverSettings st = settling_settings();
     st.parallel_min_pairs = 0; // always split the narrow phase over the threads
     GroupConfig bottom = test::fixed_ids({});
-    bottom.select = "side";
-    bottom.side = "bottom";
+    bottom.select = GroupSelect::side;
+    bottom.side = SpecimenSide::bottom;
     auto solver = test::make_solver(square_grid_mesh(10, 10, 0.01, -1e-4), st, {bottom});
     solver->set_time_step(0.6 * solver->critical_time_step());
     for (std::size_t i = 10; i < 100; ++i) {
@@ -233,10 +233,10 @@ TEST_CASE("prescribed velocity ramp: exact displacement, reactions and the energ
   bottom.name = "bottom";
   GroupConfig top;
   top.name = "top";
-  top.select = "ids";
+  top.select = GroupSelect::ids;
   top.ids = {1};
-  top.x.mode = top.rotation.mode = "fixed";
-  top.y.mode = "velocity";
+  top.x.mode = top.rotation.mode = DofMode::fixed;
+  top.y.mode = DofMode::velocity;
   top.y.velocity = -0.05;
   top.y.ramp_time = 1e-3;
   SolverSettings s;

@@ -65,14 +65,14 @@ TEST_CASE("the scene configs' settings: Verlet by default, the paper's Gear 6 in
     Loaded plain, paper;
     load(f, plain);
     load(kRoot / "configs/tests/paper" / f.filename(), paper);
-    CHECK(plain.cfg.integrator == "verlet");
+    CHECK(plain.cfg.integrator == Scheme::verlet);
     CHECK(plain.cfg.dt == 0.0); // dt_fraction of the estimate
-    CHECK(paper.cfg.integrator == "gear6");
+    CHECK(paper.cfg.integrator == Scheme::gear6);
     CHECK(paper.cfg.dt == 5.0e-7);
-    CHECK(paper.cfg.rate_control == "off");
+    CHECK(paper.cfg.rate_control == RateControl::off);
     // Compression runs the adaptive loading rate, tension does not (docs/time-to-solution.md).
-    const bool compression = plain.cfg.uniaxial.load == "compression";
-    CHECK((plain.cfg.rate_control == "kinetic_share") == compression);
+    const bool compression = plain.cfg.uniaxial.load == UniaxialLoad::compression;
+    CHECK((plain.cfg.rate_control == RateControl::kinetic_share) == compression);
     // The paper variant differs in the integrator and loading only, and writes elsewhere.
     CHECK(paper.cfg.uniaxial.strain_rate == plain.cfg.uniaxial.strain_rate);
     CHECK(paper.cfg.bonds.n_ip == plain.cfg.bonds.n_ip);

@@ -95,9 +95,9 @@ inline std::unique_ptr<Solver> make_solver(const ParticleMesh& mesh, SolverSetti
 inline GroupConfig fixed_ids(std::vector<double> ids) {
   GroupConfig g;
   g.name = "fixed";
-  g.select = "ids";
+  g.select = GroupSelect::ids;
   g.ids = std::move(ids);
-  g.x.mode = g.y.mode = g.rotation.mode = "fixed";
+  g.x.mode = g.y.mode = g.rotation.mode = DofMode::fixed;
   return g;
 }
 

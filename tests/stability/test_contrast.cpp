@@ -48,7 +48,7 @@ ParticleMesh contrast_mesh(bool with_aggregate) {
 // PhaseParameters; no scatter, n_ip = 4.
 BondConfig contrast_bonds() {
   BondConfig c = test::paper_bonds(4);
-  c.classes.mode = "on";
+  c.phases.mode = PhasesMode::on;
   return c;
 }
 

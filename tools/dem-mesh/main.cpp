@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     dem::Provenance& p = result.mesh.provenance;
     p.tool = "dem-mesh";
     p.tool_version = dem::tool_version();
-    p.seed = cfg.seed_source == "random" ? std::to_string(cfg.random_seed) : "";
+    p.seed = cfg.seed_source == dem::mesh::SeedSource::random ? std::to_string(cfg.random_seed) : "";
     p.config_hash = dem::config::hash_hex(resolved);
     p.config_text = resolved;
     dem::prepare_output_path(cfg.output_file, cl.force);

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     }
     std::string image;
     try {
-      if (cfg.method == "image") image = dem::read_file(cfg.image_file);
+      if (cfg.method == dem::micro::PlacementMethod::image) image = dem::read_file(cfg.image_file);
     } catch (const dem::FileFormatError& e) {
       throw at_key("image.file", e);
     }

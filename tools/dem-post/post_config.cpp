@@ -18,9 +18,8 @@ void declare_post_config(config::Schema& s, PostConfig& c) {
             "common abscissae of the ensemble mean curve (paper's <sim*i>)", Range::at_least(2));
   s.text("curves.gauge", &c.gauge,
          "extensometer gauge for the crack width: auto (the gauge that holds the crack) or a gauge index");
-  s.text("curves.crack_width", &c.crack_width,
-         "crack width from a gauge of length l_me (paper §4.4.1) or from the top and bottom rows (§5.2.2)",
-         {"gauge", "rows"});
+  s.choice("curves.crack_width", &c.crack_width, {{"gauge", CrackWidth::gauge}, {"rows", CrackWidth::rows}},
+           "crack width from a gauge of length l_me (paper §4.4.1) or from the top and bottom rows (§5.2.2)");
   s.boolean("figures.enabled", &c.figures, "draw PNG figures with matplotlib");
   s.path("figures.python", &c.python, "Python interpreter that has Debian's python3-matplotlib");
   s.boolean("figures.hordijk", &c.hordijk, "draw Hordijk's softening curve on the normalised stress–Δw figure");
@@ -31,8 +30,12 @@ void declare_post_config(config::Schema& s, PostConfig& c) {
   s.path("figures.experiment_table", &c.experiment_table,
          "CSV of experimental points (columns x,y in the figure's units) drawn over the simulation");
   s.text("figures.experiment_label", &c.experiment_label, "legend label of the experimental points");
-  s.text("figures.experiment_axes", &c.experiment_axes, "figure that the experimental points belong to",
-         {"stress_strain", "stress_dw", "normalised_stress_dw", "normalised_stress_strain"});
+  s.choice("figures.experiment_axes", &c.experiment_axes,
+           {{"stress_strain", ExperimentAxes::stress_strain},
+            {"stress_dw", ExperimentAxes::stress_dw},
+            {"normalised_stress_dw", ExperimentAxes::normalised_stress_dw},
+            {"normalised_stress_strain", ExperimentAxes::normalised_stress_strain}},
+           "figure that the experimental points belong to");
   s.integer("crack_map.snapshot", &c.crack_map_snapshot,
             "snapshot index (in the run's snapshot list) for the crack-map picture; -1 = final state",
             Range::at_least(-1));

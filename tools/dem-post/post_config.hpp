@@ -7,6 +7,11 @@
 
 namespace dem::post {
 
+// Crack width from a gauge of length l_me (paper §4.4.1) or the top and bottom rows (§5.2.2).
+enum class CrackWidth { gauge, rows };
+// The figure an experiment table belongs to.
+enum class ExperimentAxes { stress_strain, stress_dw, normalised_stress_dw, normalised_stress_strain };
+
 struct PostConfig {
   std::vector<std::string> runs; // run directories of dem-solve; several = an ensemble
   std::string output_dir;        // where everything is written
@@ -18,7 +23,7 @@ struct PostConfig {
   bool curves = true;
   long long ensemble_samples = 200;
   std::string gauge = "auto";    // "auto" (the gauge that holds the crack) or a gauge index
-  std::string crack_width = "gauge"; // gauge | rows (paper §5.2.2: top and bottom rows)
+  CrackWidth crack_width = CrackWidth::gauge;
   // Figures
   bool figures = true;
   std::string python = "/usr/bin/python3";
@@ -27,7 +32,7 @@ struct PostConfig {
   double hordijk_tensile_strength = 0.0; // Pa, f_t; 0: simulated peak
   std::string experiment_table;  // CSV with columns x,y to draw as points ("" = none)
   std::string experiment_label = "experiment";
-  std::string experiment_axes = "stress_strain"; // which figure the table belongs to
+  ExperimentAxes experiment_axes = ExperimentAxes::stress_strain;
   long long crack_map_snapshot = -1; // snapshot index for the crack-map picture; -1 = final
 };
 

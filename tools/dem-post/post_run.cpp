@@ -89,7 +89,7 @@ RunCurves curves_of(const RunFiles& run, const std::string& label, const PostCon
     rc.stress_strain.y.push_back(sign * stress[i]);
   }
   std::vector<double> dw;
-  if (cfg.crack_width == "rows") {
+  if (cfg.crack_width == CrackWidth::rows) {
     if (!h.has_column("dw_rows"))
       throw FileFormatError(run.dir + "/history.csv", "curves.crack_width is 'rows' but the run has no dw_rows column");
     dw = h.values(h.column("dw_rows"));
@@ -123,7 +123,7 @@ RunCurves curves_of(const RunFiles& run, const std::string& label, const PostCon
   if (!dw.empty()) {
     std::vector<double> w = dw;
     const std::string inelastic = "gauge_" + std::to_string(rc.gauge) + "_inelastic";
-    const bool have_inelastic = cfg.crack_width == "gauge" && h.has_column(inelastic);
+    const bool have_inelastic = cfg.crack_width == CrackWidth::gauge && h.has_column(inelastic);
     if (have_inelastic) w = h.values(h.column(inelastic));
     std::size_t ip = 0;
     for (std::size_t i = 0; i < stress.size(); ++i)
@@ -393,9 +393,9 @@ PostSummary run_post(const PostConfig& cfg, const config::Schema& schema, bool f
         sn.push_back({tmp + "/curves/ensemble_stress_strain_normalised.csv", "strain", "mean", "<sim> (mean)", "k-", "min",
                       "max"});
       }
-      if (!cfg.experiment_table.empty() && cfg.experiment_axes == "stress_strain")
+      if (!cfg.experiment_table.empty() && cfg.experiment_axes == ExperimentAxes::stress_strain)
         s.push_back({cfg.experiment_table, "x", "y", cfg.experiment_label, "o", "", ""});
-      if (!cfg.experiment_table.empty() && cfg.experiment_axes == "normalised_stress_strain")
+      if (!cfg.experiment_table.empty() && cfg.experiment_axes == ExperimentAxes::normalised_stress_strain)
         sn.push_back({cfg.experiment_table, "x", "y", cfg.experiment_label, "o", "", ""});
       figure(cfg, figs, "stress_strain", "Nominal stress–strain", "nominal strain [1]" + sgn, "nominal stress [Pa]" + sgn, s,
              prov);
@@ -409,9 +409,9 @@ PostSummary run_post(const PostConfig& cfg, const config::Schema& schema, bool f
         s.push_back({f, "dw", "stress", labels[r], "-", "", ""});
         sn.push_back({f, "dw", "stress_normalised", labels[r], "-", "", ""});
       }
-      if (!cfg.experiment_table.empty() && cfg.experiment_axes == "stress_dw")
+      if (!cfg.experiment_table.empty() && cfg.experiment_axes == ExperimentAxes::stress_dw)
         s.push_back({cfg.experiment_table, "x", "y", cfg.experiment_label, "o", "", ""});
-      if (!cfg.experiment_table.empty() && cfg.experiment_axes == "normalised_stress_dw")
+      if (!cfg.experiment_table.empty() && cfg.experiment_axes == ExperimentAxes::normalised_stress_dw)
         sn.push_back({cfg.experiment_table, "x", "y", cfg.experiment_label, "o", "", ""});
       figure(cfg, figs, "stress_dw", "Stress–crack width", "crack width Δw [m]", "nominal stress [Pa]" + sgn, s, prov);
       figure(cfg, figs, "stress_dw_normalised", "Normalised stress–crack width", "crack width Δw [m]",

@@ -13,8 +13,10 @@
 
 namespace {
 
+enum class DemoKind { settle, dense, voronoi };
+
 struct DemoMeshConfig {
-  std::string kind = "settle";
+  DemoKind kind = DemoKind::settle;
   long long count_x = 10, count_y = 10, seed = 1;
   double size = 0.01, jitter = 0.2, gap = 0.01;
   bool platens = true;
@@ -28,10 +30,10 @@ int main(int argc, char** argv) {
     using dem::config::Range;
     DemoMeshConfig c;
     dem::config::Schema s;
-    s.text("kind", &c.kind,
-           "settle: random polygons above a box; dense: jittered quadrilaterals; voronoi: shrunk Voronoi cells "
-           "(dense and voronoi: with platens)",
-           {"settle", "dense", "voronoi"});
+    s.choice("kind", &c.kind,
+             {{"settle", DemoKind::settle}, {"dense", DemoKind::dense}, {"voronoi", DemoKind::voronoi}},
+             "settle: random polygons above a box; dense: jittered quadrilaterals; voronoi: shrunk Voronoi cells "
+             "(dense and voronoi: with platens)");
     s.integer("count_x", &c.count_x, "particles per row", Range::between(1, 100000));
     s.integer("count_y", &c.count_y, "rows", Range::between(1, 100000));
     s.real("size", &c.size, "m", "particle size (pitch)", Range::greater_than(0));
@@ -49,9 +51,10 @@ int main(int argc, char** argv) {
     dem::prepare_output_path(c.output, cl.force);
     const auto nx = static_cast<std::size_t>(c.count_x), ny = static_cast<std::size_t>(c.count_y);
     const auto seed = static_cast<std::uint64_t>(c.seed);
-    dem::ParticleMesh m = c.kind == "settle"  ? dem::settle_box_mesh(nx, ny, c.size, seed)
-                          : c.kind == "dense" ? dem::dense_sample_mesh(nx, ny, c.size, c.jitter, c.gap, c.platens, seed)
-                                              : dem::voronoi_sample_mesh(nx, ny, c.size, c.gap, c.platens, seed);
+    dem::ParticleMesh m = c.kind == DemoKind::settle ? dem::settle_box_mesh(nx, ny, c.size, seed)
+                          : c.kind == DemoKind::dense
+                              ? dem::dense_sample_mesh(nx, ny, c.size, c.jitter, c.gap, c.platens, seed)
+                              : dem::voronoi_sample_mesh(nx, ny, c.size, c.gap, c.platens, seed);
     const std::string resolved = s.resolved_yaml();
     m.provenance.tool = "dem-demo-mesh";
     m.provenance.tool_version = dem::tool_version();
