@@ -4,6 +4,7 @@
 // must give back the same bytes (the format has exactly one encoding).
 // The input is decoded twice: as it is, and with a valid checksum appended,
 // so that the fuzzer gets past the checksum into the record parser.
+#include "libdem/core/hash.hpp"
 #include "libdem/core/error.hpp"
 #include "libdem/io/snapshot.hpp"
 
@@ -12,12 +13,6 @@
 #include <string>
 
 namespace {
-// FNV-1a 64, the snapshot's checksum (snapshot.hpp).
-std::uint64_t fnv1a(const std::string& b) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : b) h = (h ^ c) * 0x100000001b3ull;
-  return h;
-}
 void decode(const std::string& bytes) {
   try {
     const dem::Snapshot s = dem::Snapshot::decode(bytes, "fuzz.dsnap");
@@ -30,7 +25,7 @@ void decode(const std::string& bytes) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string bytes(reinterpret_cast<const char*>(data), size);
   decode(bytes);
-  const std::uint64_t sum = fnv1a(bytes);
+  const std::uint64_t sum = dem::fnv1a64(bytes); // the snapshot checksum (snapshot.hpp)
   bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
   decode(bytes);
   return 0;

@@ -43,11 +43,13 @@ add_library(dem_solver STATIC
   solver/broad_phase.cpp
   solver/contact_geometry.cpp
   solver/contact_law.cpp
+  solver/contact_set.cpp
   solver/damping.cpp
   solver/gear.cpp
   solver/kinematics.cpp
   solver/particles.cpp
   solver/solver.cpp
+  solver/solver_energy.cpp
   solver/solver_state.cpp
   solver/verlet.cpp
 )

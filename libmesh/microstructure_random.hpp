@@ -5,6 +5,8 @@
 // implementation-defined). Independent purposes (macro seeds, angles, scale
 // scatter, aggregate shapes, positions) draw from separate streams, so adding
 // a draw to one does not shift the others.
+#include "libdem/core/hash.hpp"
+
 #include <cstdint>
 #include <string_view>
 
@@ -13,10 +15,7 @@ namespace dem::micro {
 class Rng {
 public:
   // `purpose` names the stream: Rng(seed, "macro-seeds").
-  Rng(std::uint64_t seed, std::string_view purpose) : state_(seed) {
-    for (char ch : purpose) state_ = (state_ ^ static_cast<unsigned char>(ch)) * 0x100000001b3ULL; // FNV-1a step
-    next();
-  }
+  Rng(std::uint64_t seed, std::string_view purpose) : state_(fnv1a64(purpose, seed)) { next(); }
   std::uint64_t next() {
     std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;

@@ -16,6 +16,8 @@
 // accumulated plastic slip of surface 2. Everything is linear, so the
 // one-step return mapping (Eq. 10 for one surface, Eq. 11 with λ1, λ2 ≥ 0 for
 // the corner) is exact: no iteration.
+#include "libdem/core/compiler.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -95,11 +97,6 @@ bool snaps_back(const InterfaceLaw& law);
 
 // ---------------------------------------------------------------- return mapping
 
-#if defined(__GNUC__)
-#define DEM_LAW_INLINE [[gnu::always_inline]] inline
-#else
-#define DEM_LAW_INLINE inline
-#endif
 
 namespace detail {
 
@@ -117,7 +114,7 @@ struct Moduli {
   double A11 = 0.0, A12 = 0.0, A21 = 0.0, A22 = 0.0;
 };
 
-DEM_LAW_INLINE Moduli moduli(const InterfaceLaw& law, bool softening) {
+DEM_ALWAYS_INLINE Moduli moduli(const InterfaceLaw& law, bool softening) {
   Moduli m;
   if (softening) {
     m.a = law.inv_du_n_plastic;
@@ -139,14 +136,14 @@ struct Multipliers {
 // The three candidate active sets of the return (Eq. 10 for one surface,
 // Eq. 11 for the corner), each with its admissibility: λ ≥ 0, the other
 // surface not violated, |σ_t| not pushed through zero.
-DEM_LAW_INLINE Multipliers tension_set(const Moduli& m, double f1, double f2, double tol) {
+DEM_ALWAYS_INLINE Multipliers tension_set(const Moduli& m, double f1, double f2, double tol) {
   Multipliers r{0.0, 0.0, ReturnMode::tension, false};
   if (m.A11 <= 0.0) return r;
   r.l1 = f1 / m.A11;
   r.ok = r.l1 >= 0.0 && f2 - m.A21 * r.l1 <= tol;
   return r;
 }
-DEM_LAW_INLINE Multipliers shear_set(const InterfaceLaw& law, const Moduli& m, double f1, double f2, double tau,
+DEM_ALWAYS_INLINE Multipliers shear_set(const InterfaceLaw& law, const Moduli& m, double f1, double f2, double tau,
                                      double tol) {
   Multipliers r{0.0, 0.0, ReturnMode::shear, false};
   if (m.A22 <= 0.0) return r;
@@ -154,7 +151,7 @@ DEM_LAW_INLINE Multipliers shear_set(const InterfaceLaw& law, const Moduli& m, d
   r.ok = r.l2 >= 0.0 && f1 - m.A12 * r.l2 <= tol && tau - law.K_t * r.l2 >= -tol;
   return r;
 }
-DEM_LAW_INLINE Multipliers corner_set(const InterfaceLaw& law, const Moduli& m, double f1, double f2, double tau,
+DEM_ALWAYS_INLINE Multipliers corner_set(const InterfaceLaw& law, const Moduli& m, double f1, double f2, double tau,
                                       double tol) {
   Multipliers r{0.0, 0.0, ReturnMode::corner, false};
   const double det = m.A11 * m.A22 - m.A12 * m.A21;
@@ -170,7 +167,7 @@ DEM_LAW_INLINE Multipliers corner_set(const InterfaceLaw& law, const Moduli& m, 
 // corner is the paper's a-posteriori check: a corner can be predicted wrongly
 // because the final position of the shrinking surfaces is not known in
 // advance (e.g. a tensile trial state that ends on the shear surface).
-DEM_LAW_INLINE Multipliers solve_active_set(const InterfaceLaw& law, const Moduli& m, double f1, double f2,
+DEM_ALWAYS_INLINE Multipliers solve_active_set(const InterfaceLaw& law, const Moduli& m, double f1, double f2,
                                             double tau, double tol) {
   Multipliers r;
   if (f1 > 0.0 && f2 <= 0.0) {
@@ -198,7 +195,7 @@ DEM_LAW_INLINE Multipliers solve_active_set(const InterfaceLaw& law, const Modul
 } // namespace detail
 
 // Inline: the bond model calls it in its point loop.
-DEM_LAW_INLINE PointReturn return_map(const InterfaceLaw& law, double sigma_n0, double sigma_t0, double kappa0,
+DEM_ALWAYS_INLINE PointReturn return_map(const InterfaceLaw& law, double sigma_n0, double sigma_t0, double kappa0,
                                       double sn_tr, double st_tr) {
   PointReturn out;
   const double tau_tr = std::abs(st_tr);

@@ -2,6 +2,7 @@
 // record format) and the fingerprint of the set-up it belongs to.
 #include "libdem/bonds/interface_bonds.hpp"
 #include "libdem/core/error.hpp"
+#include "libdem/core/hash.hpp"
 
 #include <cstring>
 
@@ -16,17 +17,6 @@ namespace {
 constexpr std::string_view kStateMagic = "dem-interface-bonds-state 3\n";
 constexpr std::string_view kStateMagic2 = "dem-interface-bonds-state 2\n";
 constexpr std::string_view kStatePrefix = "dem-interface-bonds-state ";
-
-// FNV-1a 64 over raw bytes: identifies the set-up (mesh, seed, parameters)
-// a checkpoint belongs to.
-std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 0xcbf29ce484222325ULL) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 template <class T>
 void put(std::string& out, const std::vector<T>& v) {
@@ -58,14 +48,14 @@ struct Reader {
 
 std::uint64_t InterfaceBondModel::compute_setup_fingerprint() const {
   static_assert(sizeof(BondHot) == 96, "BondHot must have no padding (it is hashed as bytes)");
-  std::uint64_t h = fnv1a(hot_.data(), hot_.size() * sizeof(BondHot));
+  std::uint64_t h = fnv1a64_bytes(hot_.data(), hot_.size() * sizeof(BondHot));
   for (std::size_t b = 0; b < size(); ++b) {
     const InterfaceLaw L = law(b);
     const double v[] = {L.K_n, L.K_t, L.sigma_n_max, L.sigma_t_max, L.tan_gamma, L.tan_phi, L.tan_psi,
                         L.du_n_plastic, L.du_t_plastic};
-    h = fnv1a(v, sizeof v, h);
+    h = fnv1a64_bytes(v, sizeof v, h);
   }
-  return fnv1a(&n_ip_, sizeof n_ip_, h);
+  return fnv1a64_bytes(&n_ip_, sizeof n_ip_, h);
 }
 
 void InterfaceBondModel::save_state(std::string& out) const {

@@ -25,7 +25,7 @@ BondForce InterfaceBondModel::resultant(const EdgeKinematics& e, double f_t, dou
   return out;
 }
 
-DEM_HOT_INLINE bool InterfaceBondModel::closed_form_step(std::size_t b, BondForce& out, double& elastic) {
+DEM_ALWAYS_INLINE bool InterfaceBondModel::closed_form_step(std::size_t b, BondForce& out, double& elastic) {
   const BondHot& g = hot_[b];
   const EdgeInput<double> in =
       edge_input(g, frame_[static_cast<std::size_t>(g.master)], frame_[static_cast<std::size_t>(g.slave)]);
@@ -40,7 +40,7 @@ DEM_HOT_INLINE bool InterfaceBondModel::closed_form_step(std::size_t b, BondForc
   return true;
 }
 
-DEM_HOT_INLINE unsigned InterfaceBondModel::closed_form_pair(std::size_t b, std::span<BondForce> out, double energy[2]) {
+DEM_ALWAYS_INLINE unsigned InterfaceBondModel::closed_form_pair(std::size_t b, std::span<BondForce> out, double energy[2]) {
   // Bonds b and b + 1 in the two lanes; lane k's results are written only if
   // that bond stayed elastic (bit k of the returned mask).
   const EdgeInput<Lanes> in = pair_input(hot_, frame_, b);
@@ -115,7 +115,7 @@ void InterfaceBondModel::enter_resting(std::size_t b) {
 // (the point path then reports it). Written once for one bond (T = double)
 // and for two in SSE2 lanes, with the same bits.
 template <class T>
-DEM_HOT_INLINE static void resting_lanes(const EdgeInput<T>& in, const EdgeState<T>& e, const RestingRef<T>& r, double n,
+DEM_ALWAYS_INLINE static void resting_lanes(const EdgeInput<T>& in, const EdgeState<T>& e, const RestingRef<T>& r, double n,
                                       double sx, double sxx, double x_max, double tan_gamma, double tan_phi,
                                       Resultant<T>& res, T& energy, T& rise1, T& rise2) {
   const T Dn = e.un - r.un, Dt = e.ut - r.ut, En = e.dn - r.dn, Et = e.dt - r.dt;
@@ -126,7 +126,7 @@ DEM_HOT_INLINE static void resting_lanes(const EdgeInput<T>& in, const EdgeState
   res = resultant_of(e, w * q.st, -w * q.sn, conjugate_couple(e, -in.h * w * q.xsn, -in.h * w * q.xst));
 }
 
-DEM_HOT_INLINE bool InterfaceBondModel::resting_step(std::size_t b, BondForce& out, double& elastic) {
+DEM_ALWAYS_INLINE bool InterfaceBondModel::resting_step(std::size_t b, BondForce& out, double& elastic) {
   const BondHot& g = hot_[b];
   const EdgeInput<double> in =
       edge_input(g, frame_[static_cast<std::size_t>(g.master)], frame_[static_cast<std::size_t>(g.slave)]);
@@ -145,7 +145,7 @@ DEM_HOT_INLINE bool InterfaceBondModel::resting_step(std::size_t b, BondForce& o
   return true;
 }
 
-DEM_HOT_INLINE unsigned InterfaceBondModel::resting_pair(std::size_t b, std::span<BondForce> out, double energy[2]) {
+DEM_ALWAYS_INLINE unsigned InterfaceBondModel::resting_pair(std::size_t b, std::span<BondForce> out, double energy[2]) {
   const EdgeInput<Lanes> in = pair_input(hot_, frame_, b);
   const EdgeState<Lanes> e = edge_state(in);
   const Resting& a = resting_[b];
@@ -180,7 +180,7 @@ void InterfaceBondModel::leave_resting(std::size_t b) {
   state_[b] = kYielded;
 }
 
-DEM_HOT_INLINE void InterfaceBondModel::step_bond(std::size_t b, BondForce& out, double& elastic, double& dissipated,
+DEM_ALWAYS_INLINE void InterfaceBondModel::step_bond(std::size_t b, BondForce& out, double& elastic, double& dissipated,
                                                   std::size_t& detached) {
   if (state_[b] == kVirgin && closed_form_ && closed_form_step(b, out, elastic)) return;
   if (state_[b] == kBroken) {
@@ -218,7 +218,7 @@ std::size_t InterfaceBondModel::update(const PoseView& pose, std::span<BondForce
     f1.x = pose.x[q + 1];
     f1.y = pose.y[q + 1];
     const double t0 = pose.theta[q], t1 = pose.theta[q + 1];
-    if (std::abs(t0) < kSeriesLimit && std::abs(t1) < kSeriesLimit) {
+    if (std::abs(t0) < kRotationSeriesLimit && std::abs(t1) < kRotationSeriesLimit) {
       Lanes c, s;
       cos_sin_series(Lanes{t0, t1}, c, s);
       f0.c = c[0];

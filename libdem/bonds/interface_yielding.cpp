@@ -31,7 +31,7 @@ InterfaceLaw InterfaceBondModel::hot_law(std::size_t b) const {
   return L;
 }
 
-DEM_HOT_INLINE double InterfaceBondModel::yield_point(const InterfaceLaw& L, double* sn, double* st, double* ka,
+DEM_ALWAYS_INLINE double InterfaceBondModel::yield_point(const InterfaceLaw& L, double* sn, double* st, double* ka,
                                                          double sn0, double st0, KappaShares& shares,
                                                          bool& softened) {
   const PointReturn r = return_map(L, sn0, st0, *ka, *sn, *st);
@@ -49,7 +49,7 @@ DEM_HOT_INLINE double InterfaceBondModel::yield_point(const InterfaceLaw& L, dou
 // pair's, quad's or oct's result, V its vector type (taken by reference:
 // this helper is inlined into the AVX copies and has no target of its own).
 template <class R, class V>
-DEM_HOT_INLINE static void hand_on(const InterfaceLaw& L, R& r, unsigned lanes, const V& sn0, const V& st0,
+DEM_ALWAYS_INLINE static void hand_on(const InterfaceLaw& L, R& r, unsigned lanes, const V& sn0, const V& st0,
                                    const V& kappa0, const V& snt, const V& stt) {
   for (unsigned j = 0; j < lanes; ++j) {
     if (((r.fallback >> j) & 1u) == 0) continue;
@@ -73,7 +73,7 @@ DEM_HOT_INLINE static void hand_on(const InterfaceLaw& L, R& r, unsigned lanes, 
 // and the plastic work are added point after point, as yield_point does, in
 // registers (the pair's results are not reloaded from memory), so every
 // point and every sum has return_map's bits.
-DEM_HOT_INLINE double InterfaceBondModel::return_points(const InterfaceLaw& L, double* sn, double* st, double* ka,
+DEM_ALWAYS_INLINE double InterfaceBondModel::return_points(const InterfaceLaw& L, double* sn, double* st, double* ka,
                                                         const double* sn_start, const double* st_start,
                                                         std::size_t c0, std::size_t c1, std::uint32_t violating,
                                                         KappaShares& shares, bool& softened) {
@@ -81,7 +81,7 @@ DEM_HOT_INLINE double InterfaceBondModel::return_points(const InterfaceLaw& L, d
   const Lanes one{1.0, 1.0};
   KappaShares sh = shares; // a local: the history stores could alias the member
   double work = 0.0;
-  detail::Mask2 reached_one = detail::mask_all(false); // lanes with κ0 < 1 and κ = 1 after the return
+  simd::Sse2::M reached_one = simd::Sse2::all(false); // lanes with κ0 < 1 and κ = 1 after the return
   std::size_t k = c0;
   for (; k + 1 < c1; k += 2) {
     if (((violating >> (k - c0)) & 3u) == 0) continue;
@@ -98,19 +98,19 @@ DEM_HOT_INLINE double InterfaceBondModel::return_points(const InterfaceLaw& L, d
     sh.n += r.dk_n[1];
     sh.t += r.dk_t[1];
     work += r.dissipated[1];
-    reached_one = detail::mask_or(reached_one,
-                                  detail::mask_and(detail::lanes_le(one, r.kappa), detail::lanes_lt(kappa0, one)));
+    reached_one = simd::Sse2::either(reached_one,
+                                     simd::Sse2::both(simd::Sse2::le(one, r.kappa), simd::Sse2::lt(kappa0, one)));
   }
   if (k < c1 && ((violating >> (k - c0)) & 1u) != 0)
     work += yield_point(L, sn + k, st + k, ka + k, sn_start[k - c0], st_start[k - c0], sh, softened);
   shares = sh;
-  softened = softened || detail::mask_bits(reached_one) != 0;
+  softened = softened || simd::Sse2::bits(reached_one) != 0;
   return work;
 }
 
 #if defined(DEM_LAW_QUAD)
 namespace {
-[[gnu::target("avx2"), gnu::always_inline]] inline __m256d load4_halves(const double* p) {
+DEM_ALWAYS_INLINE_AVX2 __m256d load4_halves(const double* p) {
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 2), 1);
 }
 } // namespace
@@ -119,7 +119,7 @@ namespace {
 // chunk of a multiple of four points (n_ip = 8), called from the AVX2 copy of
 // the update: the same returns, the same hand-ons and the same order of the
 // sums, so the same bits as return_points.
-[[gnu::target("avx2"), gnu::noinline]] double InterfaceBondModel::return_points_quad(
+[[DEM_TARGET_AVX2, gnu::noinline]] double InterfaceBondModel::return_points_quad(
     const InterfaceLaw& L, double* sn, double* st, double* ka, const double* sn_start, const double* st_start,
     std::size_t c0, std::size_t c1, std::uint32_t violating, KappaShares& shares, bool& softened) {
   const SofteningReturn P = softening_return(L);
@@ -154,7 +154,7 @@ namespace {
 #endif
 
 template <std::size_t N, bool Wide>
-DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce& out, double& dissipated,
+DEM_ALWAYS_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce& out, double& dissipated,
                                                        std::size_t& detached) {
   const EdgeKinematics e = kinematics(b); // the same bits as the hot path's
   if (state_[b] == kVirgin) {
@@ -325,7 +325,7 @@ DEM_HOT_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondForce
 // (return_points_quad). No FMA in the "avx2" target, so nothing is
 // contracted: the same bits as the SSE2 update (measured: history.csv of the
 // §5 compression identical, docs/bonds.md).
-[[gnu::target("avx2"), gnu::noinline]] double InterfaceBondModel::update_yielding_avx2(std::size_t b, BondForce& out,
+[[DEM_TARGET_AVX2, gnu::noinline]] double InterfaceBondModel::update_yielding_avx2(std::size_t b, BondForce& out,
                                                                                       double& dissipated,
                                                                                       std::size_t& detached) {
   return yielding_step<8, true>(b, out, dissipated, detached);
@@ -338,7 +338,7 @@ namespace {
 // lane 0 of the pair sums points 0, 2, 4, 6 and lane 1 points 1, 3, 5, 7,
 // each starting from +0.0, then lane 0 + lane 1, then the (absent) odd
 // point's +0.0. Chunk i of the register is the pair (2i, 2i + 1).
-[[gnu::target("avx512f,avx512dq"), gnu::always_inline]] inline double pairwise_sum(__m512d v) {
+DEM_ALWAYS_INLINE_AVX512 double pairwise_sum(__m512d v) {
   __m128d acc = _mm_add_pd(_mm_setzero_pd(), _mm512_extractf64x2_pd(v, 0));
   acc = _mm_add_pd(acc, _mm512_extractf64x2_pd(v, 1));
   acc = _mm_add_pd(acc, _mm512_extractf64x2_pd(v, 2));
@@ -358,7 +358,7 @@ namespace {
 // of four points that have a violating point, as return_points_quad adds
 // them), so the bits are the same; test_interface_bond.cpp compares the
 // three paths. A brittle law takes the AVX2 update (rare, scalar returns).
-[[gnu::target("avx512f,avx512dq"), gnu::noinline]] double InterfaceBondModel::update_yielding_avx512(
+[[DEM_TARGET_AVX512, gnu::noinline]] double InterfaceBondModel::update_yielding_avx512(
     std::size_t b, BondForce& out, double& dissipated, std::size_t& detached) {
   if (brittle_[b] != 0) return update_yielding_avx2(b, out, dissipated, detached);
   const EdgeKinematics e = kinematics(b);
@@ -387,7 +387,8 @@ namespace {
   const __m512d f2 = _mm512_sub_pd(_mm512_add_pd(_mm512_mul_pd(snt, _mm512_set1_pd(tan_phi_)), tau),
                                    _mm512_mul_pd(soft, _mm512_set1_pd(g.sigma_t_max)));
   const unsigned violating =
-      static_cast<unsigned>(detail::not8(detail::le(f1, zero) & detail::le(f2, zero))); // NaN violates
+      simd::Avx512::bits(simd::Avx512::and_not(simd::Avx512::both(simd::Avx512::le(f1, zero), simd::Avx512::le(f2, zero)),
+                                           simd::Avx512::all(true))); // NaN violates
   __m512d s_n = snt, s_t = stt;
   double plastic_work = 0.0;
   bool softened = false;
@@ -410,7 +411,7 @@ namespace {
     }
     shares_[b] = sh;
     plastic_work += work;
-    softened = (detail::le(one, r.kappa) & detail::lt(kappa0, one)) != 0;
+    softened = simd::Avx512::bits(simd::Avx512::both(simd::Avx512::le(one, r.kappa), simd::Avx512::lt(kappa0, one))) != 0;
   }
   _mm512_storeu_pd(sn, s_n);
   _mm512_storeu_pd(st, s_t);

@@ -1,4 +1,5 @@
 #include "libdem/io/snapshot.hpp"
+#include "libdem/core/hash.hpp"
 
 #include "libdem/core/error.hpp"
 
@@ -6,15 +7,6 @@
 
 namespace dem {
 namespace {
-
-std::uint64_t fnv1a(std::string_view b) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : b) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
 
 template <class T> void append(std::string& out, T v) {
   char buf[sizeof(T)];
@@ -106,7 +98,7 @@ std::string Snapshot::encode() const {
       out += r.bytes;
     }
   }
-  append<std::uint64_t>(out, fnv1a(out));
+  append<std::uint64_t>(out, fnv1a64(out));
   return out;
 }
 
@@ -132,7 +124,7 @@ Snapshot Snapshot::decode(std::string_view b, const std::string& file) {
                                     std::to_string(kSnapshotVersion) + ")");
   std::uint64_t stored = 0;
   std::memcpy(&stored, b.data() + b.size() - 8, 8);
-  if (stored != fnv1a(b.substr(0, b.size() - 8))) throw FileFormatError(file, "snapshot checksum mismatch (corrupted or truncated)");
+  if (stored != fnv1a64(b.substr(0, b.size() - 8))) throw FileFormatError(file, "snapshot checksum mismatch (corrupted or truncated)");
   b = b.substr(0, b.size() - 8);
   read(count, "the record count");
   for (std::uint32_t r = 0; r < count; ++r) {

@@ -12,6 +12,7 @@
 // 6 values 3/16, 251/360, 1, 11/18, 1/6, 1/60. (A&T note 3/20 instead of
 // 3/16 for c_0 of the 6-value scheme when forces depend on velocities; the
 // position-only value is used, as in the model notes §3.)
+#include "libdem/core/compiler.hpp"
 #include "libdem/core/cpu_features.hpp"
 #include "libdem/solver/integrator.hpp"
 
@@ -101,16 +102,9 @@ void over_dofs(std::size_t n, Kernel kernel) {
 // does the same IEEE operations in the same order (no FMA: the "avx2" target
 // does not enable it, so GCC cannot contract a·b + c), so the bits are the
 // same on either path and on any machine.
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define DEM_GEAR_AVX2 1
-#define DEM_INLINE [[gnu::always_inline]] inline
-#else
-#define DEM_GEAR_AVX2 0
-#define DEM_INLINE inline
-#endif
 
 template <int K>
-DEM_INLINE void gear_predict_range(const DofArrays& s, const double* f, std::size_t lo, std::size_t hi) {
+DEM_ALWAYS_INLINE void gear_predict_range(const DofArrays& s, const double* f, std::size_t lo, std::size_t hi) {
   // Separate restrict pointers (not an array of them): GCC then vectorises
   // the loop over dofs. Unused derivatives (K < 6) point at d0 and are never
   // touched (the `if constexpr` branches vanish).
@@ -141,7 +135,7 @@ DEM_INLINE void gear_predict_range(const DofArrays& s, const double* f, std::siz
 }
 
 template <int K>
-DEM_INLINE void gear_correct_range(const DofArrays& s, const double* __restrict accel, const std::array<double, 6>& g,
+DEM_ALWAYS_INLINE void gear_correct_range(const DofArrays& s, const double* __restrict accel, const std::array<double, 6>& g,
                         std::size_t lo, std::size_t hi) {
   double* __restrict d0 = s.d[0];
   double* __restrict d1 = s.d[1];
@@ -169,13 +163,13 @@ void gear_correct_sse2(const DofArrays& s, const double* accel, const std::array
                        std::size_t hi) {
   gear_correct_range<K>(s, accel, g, lo, hi);
 }
-#if DEM_GEAR_AVX2
+#if defined(DEM_HAVE_TARGET_ATTRIBUTES)
 template <int K>
-[[gnu::target("avx2")]] void gear_predict_avx2(const DofArrays& s, const double* f, std::size_t lo, std::size_t hi) {
+[[DEM_TARGET_AVX2]] void gear_predict_avx2(const DofArrays& s, const double* f, std::size_t lo, std::size_t hi) {
   gear_predict_range<K>(s, f, lo, hi);
 }
 template <int K>
-[[gnu::target("avx2")]] void gear_correct_avx2(const DofArrays& s, const double* accel, const std::array<double, 6>& g,
+[[DEM_TARGET_AVX2]] void gear_correct_avx2(const DofArrays& s, const double* accel, const std::array<double, 6>& g,
                                                std::size_t lo, std::size_t hi) {
   gear_correct_range<K>(s, accel, g, lo, hi);
 }
@@ -186,7 +180,7 @@ void gear_predict_fused(const DofArrays& s, double dt) {
   // f[j] = Δt^j / j!, as the product (Δt/1)(Δt/2)…(Δt/j).
   double f[6] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int j = 1; j < K; ++j) f[j] = f[j - 1] * (dt / j);
-#if DEM_GEAR_AVX2
+#if defined(DEM_HAVE_TARGET_ATTRIBUTES)
   if (cpu_has_avx2()) {
     over_dofs(s.dofs, [&](std::size_t lo, std::size_t hi) { gear_predict_avx2<K>(s, f, lo, hi); });
     return;
@@ -197,7 +191,7 @@ void gear_predict_fused(const DofArrays& s, double dt) {
 
 template <int K>
 void gear_correct_fused(const DofArrays& s, const double* accel, const std::array<double, 6>& g) {
-#if DEM_GEAR_AVX2
+#if defined(DEM_HAVE_TARGET_ATTRIBUTES)
   if (cpu_has_avx2()) {
     over_dofs(s.dofs, [&](std::size_t lo, std::size_t hi) { gear_correct_avx2<K>(s, accel, g, lo, hi); });
     return;

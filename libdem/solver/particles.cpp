@@ -62,25 +62,13 @@ Particles make_particles(const ParticleMesh& mesh, double density, std::vector<d
   return p;
 }
 
-void rotation_cos_sin(double t, double& c, double& s) {
-  if (!(std::abs(t) < 0.125)) {
-    c = std::cos(t);
-    s = std::sin(t);
-    return;
-  }
-  const double t2 = t * t; // Horner form of the two series
-  c = 1.0 + t2 * (-1.0 / 2 + t2 * (1.0 / 24 + t2 * (-1.0 / 720 + t2 * (1.0 / 40320 + t2 * (-1.0 / 3628800 +
-                                                                                   t2 * (1.0 / 479001600))))));
-  s = t * (1.0 + t2 * (-1.0 / 6 + t2 * (1.0 / 120 + t2 * (-1.0 / 5040 + t2 * (1.0 / 362880 +
-                                                                             t2 * (-1.0 / 39916800 + t2 * (1.0 / 6227020800.0)))))));
-}
 
 namespace {
 
 // World vertices and box of particle i.
 inline void place_particle(Particles& p, std::size_t i, const double* x, const double* y, const double* th) {
   double c, s;
-  rotation_cos_sin(th[i], c, s);
+  cos_sin(th[i], c, s);
   const Vec2 centre{x[i], y[i]};
   double bx0 = INFINITY, by0 = INFINITY, bx1 = -INFINITY, by1 = -INFINITY;
   for (auto k = p.offsets[i]; k < p.offsets[i + 1]; ++k) {

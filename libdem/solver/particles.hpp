@@ -9,6 +9,7 @@
 //
 // Plane model per unit thickness (model notes §1): mass kg/m = ρ·A, polar
 // moment of inertia kg·m²/m = ρ·J, forces N/m, moments N.
+#include "libdem/geometry/rotation.hpp"
 #include "libdem/geometry/vec2.hpp"
 #include "libdem/io/particle_mesh.hpp"
 
@@ -57,12 +58,6 @@ void update_world_vertices(Particles& p, std::span<const double> position);
 void update_world_vertices(Particles& p, std::span<const double> position, std::span<const std::uint32_t> which,
                            std::size_t parallel_min);
 
-// cos θ and sin θ of a particle's rotation. Rotations in a DEM run are small,
-// and the library calls cost more than rotating the vertices, so for
-// |θ| < 1/8 the Taylor series is summed to θ¹² and θ¹³ (the first omitted
-// terms are below 0.125¹⁴/14! < 1e-22, far under one ulp of the result);
-// larger angles use std::cos/std::sin. Deterministic: the same θ always gives
-// the same bits.
-void rotation_cos_sin(double theta, double& c, double& s);
+// cos θ and sin θ of a particle's rotation: cos_sin of geometry/rotation.hpp.
 
 } // namespace dem

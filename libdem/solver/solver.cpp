@@ -117,8 +117,8 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
   double mean_d = 0.0;
   for (double d : p_.diameter) mean_d += d;
   mean_d = n_ > 0 ? mean_d / static_cast<double>(n_) : 0.0;
-  broad_.set_skin(settings_.skin > 0.0 ? settings_.skin : 0.1 * mean_d);
-  scratch_.resize(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
+  contact_set_.init(n_, settings_.skin > 0.0 ? settings_.skin : 0.1 * mean_d,
+                    static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
   if (bonds_) {
     bond_out_.resize(bonds_->size());
     bond_master_.resize(bonds_->size());
@@ -128,7 +128,6 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
       bond_slave_[b] = static_cast<std::uint32_t>(bonds_->slave(b));
     }
   }
-  needs_vertices_.assign(n_, 0);
   refresh_bond_exclusions();
 
   // Forces and accelerations at t = 0 (the integrators need them).
@@ -145,23 +144,6 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
   account_energy(); // sets this step's powers for the trapezoid rule
   profile_ = {};
   estimate_critical_time_step();
-}
-
-double Solver::initial_contact_energy_scale() const {
-  // Elastic energy stored in overlaps present at the start, estimated as
-  // |f|²/(2k) with the contact's stiffness k = E_p·L/d_c (L the contact-line
-  // length): exact for face-on contacts, within ~25 % at corners. It only
-  // scales the instability check (the ledger integrates the work itself).
-  double e = 0.0;
-  for (std::size_t c = 0; c < keys_.size(); ++c) {
-    if (!touching_[c]) continue;
-    const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
-    const double di = p_.diameter[i], dj = p_.diameter[j];
-    const double length = std::max(pair_line_[c], 1e-3 * std::min(di, dj));
-    const double k = settings_.contact.stiffness * length * (di + dj) / (di * dj);
-    if (k > 0.0) e += dot(pair_elastic_[c], pair_elastic_[c]) / (2.0 * k);
-  }
-  return e;
 }
 
 void Solver::set_time_step(double dt) {
@@ -181,13 +163,6 @@ void Solver::set_initial_velocity(std::size_t i, Vec2 v, double omega) {
       if (grp.mode[c] != DofMode::free && std::binary_search(grp.members.begin(), grp.members.end(), static_cast<std::uint32_t>(i)))
         d_[1][static_cast<std::size_t>(c) * n_ + i] = grp.mode[c] == DofMode::velocity ? grp.profile[c].velocity(0.0) : 0.0;
   initial_energy_stale_ = true;
-}
-
-void Solver::refresh_initial_energy() const {
-  if (!initial_energy_stale_) return;
-  initial_energy_stale_ = false;
-  energy_.kinetic0 = energy_.kinetic = kinetic_energy();
-  energy_supplied0_ = energy_.kinetic0 + std::max(0.0, energy_.bond_elastic0) + initial_contact_energy_scale();
 }
 
 DofArrays Solver::dofs() {
@@ -303,161 +278,16 @@ void Solver::refresh_bond_exclusions() {
   if (settings_.skip_intact_bonded)
     for (std::size_t i = 0; i < n_; ++i) active[i] = (!has_bond[i] || has_broken[i]) ? 1 : 0;
   if (settings_.contact.stiffness == 0.0) active.assign(n_, 0); // no contact law: nothing to detect
-  broad_.set_exclusions(std::move(excluded));
-  broad_.set_active(std::move(active));
+  contact_set_.broad().set_exclusions(std::move(excluded));
+  contact_set_.broad().set_active(std::move(active));
   bond_intact_.assign(bonds_ ? bonds_->size() : 0, 0);
   for (std::size_t b = 0; b < bond_intact_.size(); ++b) bond_intact_[b] = bonds_->intact(b) ? 1 : 0;
-  detached_ends_.clear();
-}
-
-void Solver::broad_phase() {
-  if (!broad_.any_active()) {
-    if (!keys_.empty()) {
-      keys_.clear();
-      index_pairs();
-    }
-    return;
-  }
-  if (broad_.needs_rebuild(p_, d_[0])) {
-    broad_.rebuild(p_, d_[0], new_keys_);
-    ++profile_.rebuilds;
-  } else if (!detached_ends_.empty()) {
-    // Bonds detached since the last step: add the pairs of their particles
-    // to the list instead of rebuilding it (BroadPhase::add_pairs_of).
-    added_keys_.clear();
-    broad_.add_pairs_of(p_, detached_ends_, added_keys_);
-    std::sort(added_keys_.begin(), added_keys_.end()); // a pair of two listed particles is found twice
-    added_keys_.erase(std::unique(added_keys_.begin(), added_keys_.end()), added_keys_.end());
-    new_keys_.clear();
-    std::set_union(keys_.begin(), keys_.end(), added_keys_.begin(), added_keys_.end(), std::back_inserter(new_keys_));
-    ++profile_.additions;
-  } else {
-    return;
-  }
-  detached_ends_.clear();
-  // Carry the tangential springs (and separating-edge hints) of pairs that
-  // stay candidates (both lists are sorted); a pair that left the list was
-  // out of contact anyway.
-  new_spring_.assign(new_keys_.size(), 0.0);
-  new_separator_.assign(new_keys_.size(), -1);
-  for (std::size_t a = 0, b = 0; a < keys_.size() && b < new_keys_.size();) {
-    if (keys_[a] < new_keys_[b]) ++a;
-    else if (new_keys_[b] < keys_[a]) ++b;
-    else new_separator_[b] = separator_[a], new_spring_[b++] = spring_[a++];
-  }
-  keys_.swap(new_keys_);
-  spring_.swap(new_spring_);
-  separator_.swap(new_separator_);
-  pair_force_.resize(keys_.size());
-  pair_elastic_.resize(keys_.size());
-  pair_point_.resize(keys_.size());
-  pair_line_.resize(keys_.size());
-  touching_.resize(keys_.size());
-  index_pairs();
-}
-
-void Solver::index_pairs() {
-  // The particles that appear in a candidate pair, ascending.
-  for (const std::uint64_t k : keys_) needs_vertices_[key_first(k)] = needs_vertices_[key_second(k)] = 1;
-  pair_particles_.clear();
-  for (std::size_t i = 0; i < n_; ++i)
-    if (needs_vertices_[i]) {
-      pair_particles_.push_back(static_cast<std::uint32_t>(i));
-      needs_vertices_[i] = 0;
-    }
-  near_pairs_.reserve(keys_.size());
-  near_pairs_.clear();
-  rotate_list_.reserve(pair_particles_.size());
+  contact_set_.clear_detached();
 }
 
 void Solver::narrow_phase() {
-  const std::size_t m = keys_.size();
-  near_pairs_.clear();
-  if (m == 0) {
-    contacts_ = 0;
-    return;
-  }
-  const double* x = d_[0].data();
-  const double* v = d_[1].data();
-  const double* radius = p_.radius.data();
-  // 1. Bounding circles (centres and radii only, no vertices needed): a pair
-  // whose circles are apart cannot overlap. The 1e-9 relative margin covers
-  // the round-off of the world vertices (placed at |r| ≤ radius up to ulps).
-  for (std::size_t c = 0; c < m; ++c) {
-    const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
-    const double dx = x[j] - x[i], dy = x[n_ + j] - x[n_ + i];
-    const double reach = (radius[i] + radius[j]) * (1.0 + 1e-9);
-    if (dx * dx + dy * dy >= reach * reach) {
-      touching_[c] = 0;
-      spring_[c] = 0.0;
-      continue;
-    }
-    near_pairs_.push_back(static_cast<std::uint32_t>(c));
-    needs_vertices_[i] = needs_vertices_[j] = 1;
-  }
-  // 2. World vertices of the particles in near pairs only.
-  rotate_list_.clear();
-  for (const std::uint32_t i : pair_particles_)
-    if (needs_vertices_[i]) {
-      rotate_list_.push_back(i);
-      needs_vertices_[i] = 0;
-    }
-  update_world_vertices(p_, d_[0], rotate_list_, settings_.parallel_min_particles);
-  profile_.pair_tests += m;
-  profile_.overlap_tests += near_pairs_.size();
-  profile_.rotations += rotate_list_.size();
-  // 3. Box test, separating edge, overlap polygon and contact law, one slot
-  // per pair.
-  const ContactLaw law = settings_.contact;
-  const double dt = dt_;
-  const auto count = static_cast<std::ptrdiff_t>(near_pairs_.size());
-  const std::uint32_t* near = near_pairs_.data();
-  std::size_t touching = 0;
-#pragma omp parallel reduction(+ : touching) if (near_pairs_.size() >= settings_.parallel_min_pairs)
-  {
-    OverlapScratch& scratch = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-    OverlapGeometry g;
-#pragma omp for schedule(dynamic, 64)
-    for (std::ptrdiff_t cc = 0; cc < count; ++cc) {
-      const std::size_t c = near[cc];
-      const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
-      const double* bi = &p_.box[4 * i];
-      const double* bj = &p_.box[4 * j];
-      const bool boxes = bi[0] <= bj[2] && bj[0] <= bi[2] && bi[1] <= bj[3] && bj[1] <= bi[3];
-      bool apart = !boxes;
-      if (!apart) { // separating axis (cached per pair) before the clipping
-        const int e = separating_edge(p_.world_vertices(i), p_.world_vertices(j), separator_[c]);
-        separator_[c] = static_cast<std::int16_t>(e);
-        apart = e >= 0;
-      }
-      if (apart || !overlap_geometry(p_.world_vertices(i), p_.world_vertices(j), {x[i], x[n_ + i]},
-                                     {x[j], x[n_ + j]}, scratch, g)) {
-        touching_[c] = 0;
-        spring_[c] = 0.0;
-        continue;
-      }
-      PairBodies b;
-      b.ci = {x[i], x[n_ + i]};
-      b.cj = {x[j], x[n_ + j]};
-      b.vi = {v[i], v[n_ + i]};
-      b.vj = {v[j], v[n_ + j]};
-      b.wi = v[2 * n_ + i];
-      b.wj = v[2 * n_ + j];
-      b.mi = p_.mass[i];
-      b.mj = p_.mass[j];
-      b.di = p_.diameter[i];
-      b.dj = p_.diameter[j];
-      const ContactForce f = contact_force(law, g, b, dt, spring_[c]);
-      pair_force_[c] = f.on_j;
-      pair_elastic_[c] = f.elastic_on_j;
-      pair_point_[c] = g.centroid;
-      pair_line_[c] = g.line_length;
-      touching_[c] = 1;
-      ++touching;
-    }
-  }
-  contacts_ = touching;
-  profile_.contact_evaluations += touching;
+  contact_set_.evaluate(p_, d_[0].data(), d_[1].data(), settings_.contact, dt_,
+                        {settings_.parallel_min_pairs, settings_.parallel_min_particles}, profile_);
 }
 
 void Solver::bond_forces() {
@@ -477,9 +307,7 @@ void Solver::detach_bonds() {
     bond_intact_[b] = 0;
     const std::uint32_t i = bond_master_[b], j = bond_slave_[b];
     if (!detection) continue;
-    broad_.detach(pair_key(i, j), i, j);
-    detached_ends_.push_back(i);
-    detached_ends_.push_back(j);
+    contact_set_.add_detached(i, j);
   }
 }
 
@@ -525,10 +353,11 @@ void Solver::gather_forces(double t, bool within_step) {
   const auto scatter = [=, this](std::size_t lo, std::size_t hi) {
     const std::size_t len = hi - lo; // q is owned if q − lo < len (unsigned)
     for (std::size_t i = lo; i < hi; ++i) fx[i] = 0.0, fy[i] = 0.0, fm[i] = 0.0;
-    for (const std::uint32_t c : near_pairs_) { // only near pairs can touch, ascending
-      if (!touching_[c]) continue;
-      const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
-      const Vec2 f = pair_force_[c], at = pair_point_[c];
+    const ContactSet& cs = contact_set_;
+    for (const std::uint32_t c : cs.near()) { // only near pairs can touch, ascending
+      if (!cs.touching(c)) continue;
+      const std::size_t i = key_first(cs.keys()[c]), j = key_second(cs.keys()[c]);
+      const Vec2 f = cs.force(c), at = cs.point(c);
       if (j - lo < len) fx[j] += f.x, fy[j] += f.y, fm[j] += cross(at - Vec2{x[j], x[n + j]}, f);
       if (i - lo < len) fx[i] -= f.x, fy[i] -= f.y, fm[i] -= cross(at - Vec2{x[i], x[n + i]}, f);
     }
@@ -599,113 +428,6 @@ void Solver::gather_forces(double t, bool within_step) {
                             f_ext_.data(), acc);
 }
 
-double Solver::kinetic_energy() const {
-  double ke = 0.0;
-  const double* v = d_[1].data();
-  for (std::size_t k = 0; k < 3 * n_; ++k) ke += 0.5 * v[k] * v[k] / p_.inv_mass[k];
-  return ke;
-}
-
-StepResult Solver::account_energy() {
-  const double* x = d_[0].data();
-  const double* v = d_[1].data();
-  // Contact powers at the new velocities: the rate at which elastic energy is
-  // stored (−f_el·v_rel) and at which damping and friction dissipate.
-  // Only near pairs can touch (narrow_phase), and they are ascending: the
-  // same sum as over all slots.
-  double p_el = 0.0, p_diss = 0.0;
-  for (const std::uint32_t c : near_pairs_) {
-    if (!touching_[c]) continue;
-    const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
-    PairBodies b;
-    b.ci = {x[i], x[n_ + i]};
-    b.cj = {x[j], x[n_ + j]};
-    b.vi = {v[i], v[n_ + i]};
-    b.vj = {v[j], v[n_ + j]};
-    b.wi = v[2 * n_ + i];
-    b.wj = v[2 * n_ + j];
-    const Vec2 vr = relative_velocity_at(b, pair_point_[c]);
-    p_el -= dot(pair_elastic_[c], vr);
-    p_diss -= dot(pair_force_[c] - pair_elastic_[c], vr);
-  }
-  // External and support powers; support force = M·a − f_int − f_ext − M·g.
-  // Only the terms a scene has: external forces and prescribed dofs are
-  // visited only if there are any (the sums keep the ascending dof order).
-  double p_ext = 0.0, p_sup = 0.0;
-  const double g[3] = {settings_.gravity.x, settings_.gravity.y, 0.0};
-  if (has_external_forces_)
-    for (std::size_t k = 0; k < 3 * n_; ++k) p_ext += f_ext_[k] * v[k];
-  for (const std::uint32_t k : prescribed_dofs_) {
-    const double m = 1.0 / p_.inv_mass[k];
-    p_sup += (m * accel_[k] - f_int_[k] - f_ext_[k] - m * g[k / n_]) * v[k];
-  }
-  // Particle damping: its forces of this step at the new velocities.
-  const double p_damp = damp_delta_.empty() ? 0.0 : damping_power(3 * n_, damp_mass_.data(), damp_delta_.data(), v);
-  if (step_ > 0) { // trapezoid rule over the step just taken
-    const double h = 0.5 * dt_;
-    if (!damp_delta_.empty()) energy_.damping_dissipated += h * (power_damping_ + p_damp);
-    energy_.contact_elastic += h * (power_elastic_ + p_el);
-    energy_.contact_dissipated += h * (power_dissipated_ + p_diss);
-    energy_.external_work += h * (power_external_ + p_ext);
-    energy_.prescribed_work += h * (power_prescribed_ + p_sup);
-  }
-  power_elastic_ = p_el, power_dissipated_ = p_diss, power_external_ = p_ext, power_prescribed_ = p_sup;
-  power_damping_ = p_damp;
-  double wg = 0.0; // closed form; no loop when there is no gravity
-  if (g[0] != 0.0 || g[1] != 0.0)
-    for (std::size_t i = 0; i < n_; ++i)
-      wg += p_.mass[i] * (g[0] * (x[i] - x0_[i]) + g[1] * (x[n_ + i] - x0_[n_ + i]));
-  energy_.gravity_work = wg;
-  energy_.kinetic = kinetic_energy();
-  if (bonds_) {
-    energy_.bond_elastic = bonds_->elastic_energy();
-    energy_.bond_dissipated = bonds_->dissipated_energy();
-  }
-
-  // Stability: a non-finite state, or more kinetic energy than was ever put in.
-  StepResult r;
-  const double ratio = critical_time_step() > 0 && std::isfinite(dt_crit_) ? dt_ / critical_time_step() : 0.0;
-  char buf[512];
-  if (!std::isfinite(energy_.kinetic) || !std::isfinite(wg)) {
-    std::size_t bad = 0;
-    for (std::size_t k = 0; k < 3 * n_; ++k)
-      if (!std::isfinite(x[k]) || !std::isfinite(v[k])) {
-        bad = k % n_;
-        break;
-      }
-    std::snprintf(buf, sizeof buf, "step %zu (t = %.6g s): non-finite state at particle %zu; dt/dt_crit = %.3g",
-                  step_, time_, bad, ratio);
-    r = {false, buf};
-    return r;
-  }
-  const double positive_work = std::max(0.0, energy_.gravity_work + energy_.prescribed_work + energy_.external_work);
-  const double supplied = energy_supplied0_ + positive_work;
-  // An energy balance off by energy_factor/5 (default 2) times everything put in is also a
-  // blow-up (the kinetic energy may already have left with flying particles).
-  const double scale = energy_scale() + positive_work;
-  const bool balance_broken = scale > 1e-30 && std::abs(energy_.balance_error()) > 0.2 * settings_.energy_factor * scale;
-  if ((energy_.kinetic > settings_.energy_factor * supplied && energy_.kinetic > 1e-30) || balance_broken) {
-    std::size_t fastest = 0;
-    double best = -1.0;
-    for (std::size_t i = 0; i < n_; ++i) {
-      const double e = (v[i] * v[i] + v[n_ + i] * v[n_ + i]) * p_.mass[i] + v[2 * n_ + i] * v[2 * n_ + i] * p_.inertia[i];
-      if (e > best) best = e, fastest = i;
-    }
-    std::snprintf(buf, sizeof buf,
-                  "step %zu (t = %.6g s): energy blow-up: kinetic energy %.3g J/m, energy supplied %.3g J/m, balance "
-                  "error %.3g J/m; fastest particle %zu; dt/dt_crit = %.3g",
-                  step_, time_, energy_.kinetic, supplied, energy_.balance_error(), fastest, ratio);
-    r = {false, buf};
-  }
-  return r;
-}
-
-double Solver::energy_scale() const {
-  refresh_initial_energy();
-  return energy_supplied0_ + std::abs(energy_.gravity_work) + std::abs(energy_.prescribed_work) +
-         std::abs(energy_.external_work);
-}
-
 void Solver::estimate_critical_time_step() {
   const std::vector<double> w2 = oscillator_frequencies_squared();
   double dt = std::numeric_limits<double>::infinity();
@@ -719,13 +441,14 @@ std::vector<double> Solver::oscillator_frequencies_squared() const {
   const double ep = settings_.contact.stiffness;
   const double* x = d_[0].data();
   // Present contacts: the stiffness a contact reaches face-on, E_p·min(d_i,d_j)/d_c.
-  for (std::size_t c = 0; c < keys_.size(); ++c) {
-    if (!touching_[c]) continue;
-    const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
+  const ContactSet& cs = contact_set_;
+  for (std::size_t c = 0; c < cs.candidates(); ++c) {
+    if (!cs.touching(c)) continue;
+    const std::size_t i = key_first(cs.keys()[c]), j = key_second(cs.keys()[c]);
     const double di = p_.diameter[i], dj = p_.diameter[j];
     const double k = ep * std::min(di, dj) * (di + dj) / (di * dj);
     for (std::size_t q : {i, j}) {
-      const Vec2 arm = pair_point_[c] - Vec2{x[q], x[n_ + q]};
+      const Vec2 arm = cs.point(c) - Vec2{x[q], x[n_ + q]};
       kt[q] += k;
       kr[q] += k * dot(arm, arm);
       present[q] += 1.0;
@@ -733,7 +456,7 @@ std::vector<double> Solver::oscillator_frequencies_squared() const {
   }
   // Contacts that will form: pad to the assumed count with a face-on contact
   // with an equal neighbour (k = 2·E_p, lever arm d/2).
-  if (ep > 0.0 && broad_.any_active())
+  if (ep > 0.0 && contact_set_.broad().any_active())
     for (std::size_t i = 0; i < n_; ++i) {
       const double extra = std::max(0.0, settings_.assumed_contacts - present[i]);
       kt[i] += extra * 2.0 * ep;

@@ -14,14 +14,17 @@
 // when a broad-phase rebuild finds more pairs than ever before (the buffers
 // then grow once).
 //
-// Sources: solver.cpp (the step and its stages), solver_state.cpp (snapshot
-// records: save_state, load_state, save_output_records).
+// Sources, one job each: solver.cpp (the step and the stages it orders),
+// contact_set.{hpp,cpp} (stages 2–3: candidate pairs, overlaps, contact
+// forces), solver_energy.cpp (stage 7: the energy ledger and the stability
+// check), solver_state.cpp (snapshot records: save_state, load_state,
+// save_output_records).
 //
 // One step, in order (Solver::step):
 //   1. predict       integrator predictor to t+Δt; kinematic groups imposed
 //   2. broad phase   only if the skin is used up (and only around particles
-//                    that are not entirely held by intact bonds)
-//   3. narrow phase  overlap geometry and contact law, Eq. (2), per pair
+//                    that are not entirely held by intact bonds); ContactSet
+//   3. narrow phase  overlap geometry and contact law, Eq. (2), per pair; ContactSet
 //   4. bonds         BondModel::update, one resultant per bond; exclusions
 //                    refreshed when bonds detach
 //   5. boundary      gather forces (Eq. 4–5), gravity, external group forces,
@@ -33,6 +36,7 @@
 #include "libdem/solver/broad_phase.hpp"
 #include "libdem/solver/contact_geometry.hpp"
 #include "libdem/solver/contact_law.hpp"
+#include "libdem/solver/contact_set.hpp"
 #include "libdem/solver/damping.hpp"
 #include "libdem/solver/integrator.hpp"
 #include "libdem/solver/kinematics.hpp"
@@ -73,14 +77,9 @@ struct SolverSettings {
 // Wall-clock seconds spent in each stage (printed at the end of a run), and
 // counters of the work done, so that a test can check that the solver does
 // only what the scene needs (issue 9 §3).
-struct StageProfile {
+struct StageProfile : ContactWork {
   double predict = 0, broad = 0, narrow = 0, bonds = 0, boundary = 0, correct = 0, energy = 0;
-  std::size_t steps = 0, rebuilds = 0;
-  std::size_t additions = 0;       // candidate lists extended for detached bonds instead of rebuilt
-  std::size_t pair_tests = 0;      // candidate pairs given the bounding-circle test
-  std::size_t overlap_tests = 0;   // pairs whose circles overlap: box test and polygon clipping
-  std::size_t rotations = 0;       // particles whose world vertices the narrow phase refreshed
-  std::size_t contact_evaluations = 0; // contact-law calls (pairs with a positive overlap)
+  std::size_t steps = 0;
   std::string report() const;
 };
 
@@ -164,8 +163,8 @@ public:
   // at the start (kinetic, bond elastic, initial overlaps) plus the
   // magnitudes of the gravity, prescribed and external works.
   double energy_scale() const;
-  std::size_t contact_count() const { return contacts_; }
-  std::size_t candidate_count() const { return keys_.size(); }
+  std::size_t contact_count() const { return contact_set_.touching_count(); }
+  std::size_t candidate_count() const { return contact_set_.candidates(); }
   const std::vector<Group>& groups() const { return groups_; }
   // Sum of the interaction forces (contacts and bonds) on group g's particles.
   std::array<double, 3> reaction(std::size_t g) const { return reactions_[g]; }
@@ -177,7 +176,7 @@ public:
   void set_profile_cpu_time(bool on) { profile_cpu_time_ = on; }
   const BondModel* bonds() const { return bonds_.get(); }
   const SolverSettings& settings() const { return settings_; }
-  double skin() const { return broad_.skin(); }
+  double skin() const { return contact_set_.broad().skin(); }
 
   // Complete state (integrator history, pair springs, energy integrals, bond
   // model state) as snapshot records; load_state restores it byte-exactly.
@@ -194,7 +193,7 @@ public:
 
 private:
   void predict();
-  void broad_phase();
+  void broad_phase() { contact_set_.update_candidates(p_, d_[0], profile_); }
   void narrow_phase();
   void bond_forces();
   // within_step: false for the forces at t = 0 (no hinge rate to advance).
@@ -207,7 +206,6 @@ private:
   void impose_kinematics(double t);
   void refresh_bond_exclusions();
   void detach_bonds();
-  void index_pairs();
   void estimate_critical_time_step();
   DofArrays dofs();
   double kinetic_energy() const;
@@ -234,29 +232,8 @@ private:
   bool has_external_forces_ = false;
   std::vector<std::array<double, 3>> reactions_;
 
-  // Contact pairs: sorted keys, tangential springs, this step's results.
-  BroadPhase broad_;
-  std::vector<std::uint64_t> keys_, new_keys_;
-  std::vector<double> spring_, new_spring_;
-  std::vector<Vec2> pair_force_, pair_elastic_, pair_point_;
-  std::vector<double> pair_line_; // contact-line length, m
-  std::vector<std::uint8_t> touching_;
-  // Per slot the edge that separated the pair last (separating_edge), or −1:
-  // a cache that only saves work (not state: −1 after a rebuild or restart).
-  std::vector<std::int16_t> separator_, new_separator_;
-  // Particles of bonds detached since the last broad phase (pairs to add),
-  // and the keys found for them.
-  std::vector<std::uint32_t> detached_ends_;
-  std::vector<std::uint64_t> added_keys_;
-  std::size_t contacts_ = 0;
-  std::vector<OverlapScratch> scratch_; // one per thread
-  // Derived from keys_ whenever it changes (index_pairs): the particles that
-  // appear in a candidate pair (ascending).
-  std::vector<std::uint32_t> pair_particles_;
-  // This step's slots whose bounding circles overlap (ascending), the
-  // particles whose vertices they need, and a flag per particle.
-  std::vector<std::uint32_t> near_pairs_, rotate_list_;
-  std::vector<std::uint8_t> needs_vertices_;
+  // Candidate pairs and this step's contact forces (contact_set.hpp).
+  ContactSet contact_set_;
 
   std::vector<BondForce> bond_out_;
   // Bond end points, cached once (they never change): the gather loop then

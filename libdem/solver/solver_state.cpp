@@ -28,10 +28,10 @@ void Solver::save_state(Snapshot& s) const {
   s.put("reference_pose", x0_);
   for (int k = 0; k < values_; ++k) s.put("derivative_" + std::to_string(k), d_[static_cast<std::size_t>(k)]);
   s.put("interaction_force", f_int_);
-  std::vector<std::int64_t> keys(keys_.begin(), keys_.end());
+  std::vector<std::int64_t> keys(contact_set_.keys().begin(), contact_set_.keys().end());
   s.put("pair_keys", std::move(keys));
-  s.put("pair_spring", spring_);
-  s.put("broad_phase_reference", broad_.reference());
+  s.put("pair_spring", contact_set_.springs());
+  s.put("broad_phase_reference", contact_set_.broad().reference());
   s.put("energy", std::vector<double>{energy_.kinetic, energy_.kinetic0, energy_.contact_elastic,
                                       energy_.contact_dissipated, energy_.bond_elastic, energy_.bond_elastic0,
                                       energy_.bond_dissipated, energy_.gravity_work, energy_.prescribed_work,
@@ -77,14 +77,15 @@ void Solver::save_output_records(Snapshot& s) const {
   const double* x = d_[0].data();
   OverlapScratch scratch;
   OverlapGeometry g;
-  for (std::size_t c = 0; c < keys_.size(); ++c) {
-    if (!touching_[c]) continue;
-    const std::size_t i = key_first(keys_[c]), j = key_second(keys_[c]);
+  const ContactSet& cs = contact_set_;
+  for (std::size_t c = 0; c < cs.candidates(); ++c) {
+    if (!cs.touching(c)) continue;
+    const std::size_t i = key_first(cs.keys()[c]), j = key_second(cs.keys()[c]);
     if (!overlap_geometry(p_.world_vertices(i), p_.world_vertices(j), {x[i], x[n_ + i]}, {x[j], x[n_ + j]}, scratch, g))
       continue;
     ci.push_back(static_cast<std::int32_t>(i));
     cj.push_back(static_cast<std::int32_t>(j));
-    fn.push_back(dot(pair_force_[c], g.normal));
+    fn.push_back(dot(cs.force(c), g.normal));
   }
   s.put("contact_i", std::move(ci));
   s.put("contact_j", std::move(cj));
@@ -127,19 +128,13 @@ void Solver::load_state(const Snapshot& s) {
   for (int k = 0; k < values_; ++k)
     d_[static_cast<std::size_t>(k)] = s.f64("derivative_" + std::to_string(k), 3 * n_);
   f_int_ = s.f64("interaction_force", 3 * n_);
-  const auto& keys = s.i64("pair_keys");
-  keys_.assign(keys.begin(), keys.end());
-  for (std::size_t c = 0; c < keys_.size(); ++c)
-    if (key_first(keys_[c]) >= key_second(keys_[c]) || key_second(keys_[c]) >= n_ || (c > 0 && keys_[c] <= keys_[c - 1]))
+  const auto& stored_keys = s.i64("pair_keys");
+  std::vector<std::uint64_t> keys(stored_keys.begin(), stored_keys.end());
+  for (std::size_t c = 0; c < keys.size(); ++c)
+    if (key_first(keys[c]) >= key_second(keys[c]) || key_second(keys[c]) >= n_ || (c > 0 && keys[c] <= keys[c - 1]))
       throw FileFormatError(file, "snapshot pair list is not a sorted list of particle pairs");
-  spring_ = s.f64("pair_spring", keys_.size());
-  pair_force_.assign(keys_.size(), {});
-  pair_elastic_.assign(keys_.size(), {});
-  pair_point_.assign(keys_.size(), {});
-  pair_line_.assign(keys_.size(), 0.0);
-  touching_.assign(keys_.size(), 0);
-  separator_.assign(keys_.size(), -1);
-  index_pairs();
+  std::vector<double> springs = s.f64("pair_spring", keys.size());
+  contact_set_.restore(std::move(keys), std::move(springs));
   const auto& e = s.f64("energy", 15);
   energy_.kinetic = e[0], energy_.kinetic0 = e[1], energy_.contact_elastic = e[2], energy_.contact_dissipated = e[3];
   energy_.bond_elastic = e[4], energy_.bond_elastic0 = e[5], energy_.bond_dissipated = e[6];
@@ -172,7 +167,7 @@ void Solver::load_state(const Snapshot& s) {
   refresh_bond_exclusions();
   // The skin reference of the candidate list is part of the state: with it
   // the restarted run rebuilds at exactly the steps the uninterrupted one does.
-  broad_.restore(s.f64("broad_phase_reference"), 3 * n_);
+  contact_set_.broad().restore(s.f64("broad_phase_reference"), 3 * n_);
   // Pairs of bonds that detached in the step before the snapshot are added at
   // the next broad phase (detach_bonds); the snapshot does not say which those
   // were, so the ends of all detached bonds are queued: the pairs already in
@@ -180,7 +175,7 @@ void Solver::load_state(const Snapshot& s) {
   // uninterrupted run has (both are every candidate at the reference positions).
   if (settings_.contact.stiffness != 0.0)
     for (std::size_t b = 0; b < bond_intact_.size(); ++b)
-      if (!bond_intact_[b]) detached_ends_.push_back(bond_master_[b]), detached_ends_.push_back(bond_slave_[b]);
+      if (!bond_intact_[b]) contact_set_.queue_pairs_of(bond_master_[b], bond_slave_[b]);
 }
 
 } // namespace dem

@@ -4,6 +4,7 @@
 // Symplectic and time-reversible; on a linear oscillator stable up to
 // ω·Δt = 2 with bounded energy error. Velocity-dependent forces (damping)
 // see the half-step velocity, which makes them first-order accurate only.
+#include "libdem/core/compiler.hpp"
 #include "libdem/core/cpu_features.hpp"
 #include "libdem/solver/integrator.hpp"
 
@@ -18,20 +19,13 @@ constexpr std::size_t kParallelMinDofs = 65536;
 // As in gear.cpp, each pass is compiled for baseline x86-64 (SSE2) and for
 // AVX2, chosen at run time: same IEEE operations per lane in the same order
 // (no FMA in the "avx2" target, so nothing is contracted), same bits.
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define DEM_VERLET_AVX2 1
-#define DEM_INLINE [[gnu::always_inline]] inline
-#else
-#define DEM_VERLET_AVX2 0
-#define DEM_INLINE inline
-#endif
 
 struct PredictPass {
   double* __restrict q;
   double* __restrict v;
   const double* __restrict a;
   double dt, h, h2;
-  DEM_INLINE void run(std::size_t lo, std::size_t hi) const {
+  DEM_ALWAYS_INLINE void run(std::size_t lo, std::size_t hi) const {
     double* __restrict qq = q;
     double* __restrict vv = v;
     const double* __restrict aa = a;
@@ -47,7 +41,7 @@ struct CorrectPass {
   double* __restrict a;
   const double* __restrict accel;
   double h;
-  DEM_INLINE void run(std::size_t lo, std::size_t hi) const {
+  DEM_ALWAYS_INLINE void run(std::size_t lo, std::size_t hi) const {
     double* __restrict vv = v;
     double* __restrict aa = a;
     const double* __restrict an = accel;
@@ -62,9 +56,9 @@ template <class Pass>
 void run_sse2(const Pass& p, std::size_t lo, std::size_t hi) {
   p.run(lo, hi);
 }
-#if DEM_VERLET_AVX2
+#if defined(DEM_HAVE_TARGET_ATTRIBUTES)
 template <class Pass>
-[[gnu::target("avx2")]] void run_avx2(const Pass& p, std::size_t lo, std::size_t hi) {
+[[DEM_TARGET_AVX2]] void run_avx2(const Pass& p, std::size_t lo, std::size_t hi) {
   p.run(lo, hi);
 }
 #endif
@@ -73,13 +67,13 @@ template <class Pass>
 // blocks over the OpenMP threads.
 template <class Pass>
 void over_dofs(const Pass& p, std::size_t n) {
-#if DEM_VERLET_AVX2
+#if defined(DEM_HAVE_TARGET_ATTRIBUTES)
   const bool wide = cpu_has_avx2();
 #else
   const bool wide = false;
 #endif
   const auto range = [&](std::size_t lo, std::size_t hi) {
-#if DEM_VERLET_AVX2
+#if defined(DEM_HAVE_TARGET_ATTRIBUTES)
     if (wide) return run_avx2(p, lo, hi);
 #endif
     run_sse2(p, lo, hi);

@@ -80,9 +80,9 @@ TEST_CASE("the two-lane return mapping gives return_map's bits in every mode", "
       REQUIRE(same_bits(P.m.A22, m.A22));
       for (int i = 0; i < 40000; ++i) {
         const Trial a = random_trial(L, rng), b = random_trial(L, rng);
-        const PairReturn r = return_map_pair(P, detail::Lanes2{a.sn0, b.sn0}, detail::Lanes2{a.st0, b.st0},
-                                             detail::Lanes2{a.kappa0, b.kappa0}, detail::Lanes2{a.sn, b.sn},
-                                             detail::Lanes2{a.st, b.st});
+        const PairReturn r = return_map_pair(P, simd::Double2{a.sn0, b.sn0}, simd::Double2{a.st0, b.st0},
+                                             simd::Double2{a.kappa0, b.kappa0}, simd::Double2{a.sn, b.sn},
+                                             simd::Double2{a.st, b.st});
         for (unsigned j = 0; j < 2; ++j) {
           const Trial& t = j == 0 ? a : b;
           const PointReturn ref = return_map(L, t.sn0, t.st0, t.kappa0, t.sn, t.st);
@@ -127,16 +127,16 @@ TEST_CASE("a lane is handed on at kappa0 = 1 or when kappa would pass 1; an elas
   // Lane 0: a tensile trial state far past a nearly softened cap (κ would
   // pass 1); lane 1: the same stress on a point that is already at κ = 1.
   const double sn = 3.0 * L.sigma_n_max;
-  const PairReturn r = return_map_pair(P, detail::Lanes2{0.0, 0.0}, detail::Lanes2{0.0, 0.0},
-                                       detail::Lanes2{0.999, 1.0}, detail::Lanes2{sn, sn}, detail::Lanes2{0.0, 0.0});
+  const PairReturn r = return_map_pair(P, simd::Double2{0.0, 0.0}, simd::Double2{0.0, 0.0},
+                                       simd::Double2{0.999, 1.0}, simd::Double2{sn, sn}, simd::Double2{0.0, 0.0});
   CHECK(r.fallback == 3u);
   CHECK(return_map(L, 0.0, 0.0, 0.999, sn, 0.0).kappa == 1.0);
   // An elastic lane next to a softening tension return: trial state kept,
   // exact zeros, not handed on.
   const double soft_sn = 0.5 * L.sigma_n_max * 1.001;
-  const PairReturn e = return_map_pair(P, detail::Lanes2{0.0, 0.0}, detail::Lanes2{0.0, 0.0},
-                                       detail::Lanes2{0.5, 0.5}, detail::Lanes2{-1.0e5, soft_sn},
-                                       detail::Lanes2{1.0e3, 0.0});
+  const PairReturn e = return_map_pair(P, simd::Double2{0.0, 0.0}, simd::Double2{0.0, 0.0},
+                                       simd::Double2{0.5, 0.5}, simd::Double2{-1.0e5, soft_sn},
+                                       simd::Double2{1.0e3, 0.0});
   CHECK(e.fallback == 0u);
   CHECK(e.tension == 2u);
   CHECK(e.sigma_n[0] == -1.0e5);
@@ -152,7 +152,7 @@ TEST_CASE("a lane is handed on at kappa0 = 1 or when kappa would pass 1; an elas
 namespace {
 // Four trial states through return_map_quad and, two by two, through
 // return_map_pair (compiled for AVX2, as the bond model's n_ip = 8 update).
-[[gnu::target("avx2")]] bool quad_matches_pairs(const SofteningReturn& P, const std::array<Trial, 4>& t,
+[[DEM_TARGET_AVX2]] bool quad_matches_pairs(const SofteningReturn& P, const std::array<Trial, 4>& t,
                                                 unsigned& fallback) {
   double sn0[4], st0[4], k0[4], sn[4], st[4];
   for (int j = 0; j < 4; ++j) {
@@ -167,10 +167,10 @@ namespace {
   fallback = q.fallback;
   bool same = true;
   for (int h = 0; h < 2; ++h) {
-    const PairReturn r = return_map_pair(P, detail::Lanes2{sn0[2 * h], sn0[2 * h + 1]},
-                                         detail::Lanes2{st0[2 * h], st0[2 * h + 1]},
-                                         detail::Lanes2{k0[2 * h], k0[2 * h + 1]}, detail::Lanes2{sn[2 * h], sn[2 * h + 1]},
-                                         detail::Lanes2{st[2 * h], st[2 * h + 1]});
+    const PairReturn r = return_map_pair(P, simd::Double2{sn0[2 * h], sn0[2 * h + 1]},
+                                         simd::Double2{st0[2 * h], st0[2 * h + 1]},
+                                         simd::Double2{k0[2 * h], k0[2 * h + 1]}, simd::Double2{sn[2 * h], sn[2 * h + 1]},
+                                         simd::Double2{st[2 * h], st[2 * h + 1]});
     same = same && ((q.fallback >> (2 * h)) & 3u) == r.fallback;
     for (int j = 0; j < 2; ++j) {
       if ((r.fallback >> j) & 1u) continue;
@@ -208,7 +208,7 @@ TEST_CASE("the four-lane (AVX) return mapping gives the two-lane one's bits", "[
 namespace {
 // Eight trial states through return_map_oct and, four by four, through
 // return_map_quad (the two AVX paths of the n_ip = 8 update).
-[[gnu::target("avx512f,avx512dq")]] bool oct_matches_quads(const SofteningReturn& P, const std::array<Trial, 8>& t,
+[[DEM_TARGET_AVX512]] bool oct_matches_quads(const SofteningReturn& P, const std::array<Trial, 8>& t,
                                                             unsigned& fallback) {
   double sn0[8], st0[8], k0[8], sn[8], st[8];
   for (int j = 0; j < 8; ++j) {

@@ -2,6 +2,7 @@
 // VTK's reader with the expected arrays and counts, crack segments equal the
 // detached bonds, the ensemble mean of copies of one run is that run, figures
 // are written, and bad inputs are refused without touching the output.
+#include "libdem/core/hash.hpp"
 #include "libdem/analysis/csv_table.hpp"
 #include "libdem/analysis/curves.hpp"
 #include "libdem/core/config.hpp"
@@ -216,11 +217,7 @@ TEST_CASE("post: bad inputs are refused and nothing is overwritten", "[post]") {
     std::string bytes = read_file(v + "/final.dsnap");
     bytes[8] = 9; // version field after the 8-byte magic
     // Re-seal the FNV-1a 64 checksum so that only the version is wrong.
-    std::uint64_t h = 1469598103934665603ull;
-    for (std::size_t i = 0; i + 8 < bytes.size(); ++i) {
-      h ^= static_cast<unsigned char>(bytes[i]);
-      h *= 1099511628211ull;
-    }
+    const std::uint64_t h = dem::fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8));
     std::memcpy(bytes.data() + bytes.size() - 8, &h, 8);
     write_file_atomically(v + "/final.dsnap", bytes);
     try {

@@ -2,6 +2,7 @@
 // Small helpers of the robustness tests: a settling scene (real contacts,
 // friction springs, gravity) and resealing a snapshot whose bytes a test
 // edited (so that the edit reaches the parser behind the checksum).
+#include "libdem/core/hash.hpp"
 #include "libdem/scene/demo_meshes.hpp"
 #include "libdem/solver/kinematics.hpp"
 #include "libdem/solver/particles.hpp"
@@ -56,9 +57,8 @@ inline std::string state_bytes(const Solver& s) {
 
 // FNV-1a 64 over everything but the last 8 bytes, written there (snapshot.hpp).
 inline std::string reseal(std::string b) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
   const std::size_t body = b.size() - 8; // callers pass whole snapshots (≥ 24 bytes)
-  for (std::size_t i = 0; i < body; ++i) h = (h ^ static_cast<unsigned char>(b[i])) * 0x100000001b3ull;
+  const std::uint64_t h = fnv1a64(std::string_view(b).substr(0, body));
   std::memcpy(b.data() + b.size() - 8, &h, 8);
   return b;
 }

@@ -1,5 +1,6 @@
 // The snapshot format: byte-exact round trip; truncated, corrupted and
 // hostile files are rejected with a clear error, never a crash.
+#include "libdem/core/hash.hpp"
 #include "libdem/core/error.hpp"
 #include "libdem/io/snapshot.hpp"
 #include "test_support.hpp"
@@ -21,15 +22,9 @@ std::string sample_bytes() {
   return s.encode();
 }
 
-std::uint64_t fnv(std::string_view b) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : b) h = (h ^ c) * 0x100000001b3ull;
-  return h;
-}
-
 // Rewrites the trailing checksum so that only the intended defect remains.
 std::string reseal(std::string b) {
-  const std::uint64_t h = fnv(std::string_view(b).substr(0, b.size() - 8));
+  const std::uint64_t h = fnv1a64(std::string_view(b).substr(0, b.size() - 8));
   std::memcpy(b.data() + b.size() - 8, &h, 8);
   return b;
 }

@@ -171,17 +171,17 @@ TEST_CASE("parallel gather with contacts and breaking bonds: same bits on 1 and 
 }
 
 TEST_CASE("the small-angle series for cos and sin is accurate to an ulp", "[solver][work]") {
-  // Below |θ| = 1/8 the series replaces std::cos/std::sin (particles.hpp).
+  // Below |θ| = 1/8 the series replaces std::cos/std::sin (geometry/rotation.hpp).
   double worst = 0.0;
   for (int k = -1000; k <= 1000; ++k) {
     const double t = 0.125 * k / 1000.0 * (1.0 - 1e-12);
     double c, s;
-    rotation_cos_sin(t, c, s);
+    cos_sin(t, c, s);
     worst = std::max({worst, std::abs(c - std::cos(t)), std::abs(s - std::sin(t))});
   }
   CHECK(worst <= 2.3e-16); // one ulp of numbers near 1 is 2.2e-16
   double c, s;
-  rotation_cos_sin(0.5, c, s); // above the limit: the library functions
+  cos_sin(0.5, c, s); // above the limit: the library functions
   CHECK(c == std::cos(0.5));
   CHECK(s == std::sin(0.5));
 }

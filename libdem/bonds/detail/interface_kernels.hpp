@@ -5,6 +5,8 @@
 // one bond (T = double) and for two bonds in the two lanes of an SSE2
 // register (T = Lanes). Private to libdem/bonds/.
 #include "libdem/bonds/interface_bonds.hpp"
+#include "libdem/core/compiler.hpp"
+#include "libdem/geometry/rotation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,39 +25,8 @@ namespace dem {
 // The closed-form path is a handful of small functions; inlined into the
 // bond loop they keep the kinematics in registers (measured: see
 // docs/bonds.md, Benchmark).
-#if defined(__GNUC__)
-#define DEM_HOT_INLINE [[gnu::always_inline]] inline
-#else
-#define DEM_HOT_INLINE inline
-#endif
 
 
-namespace interface_kernels {
-// cos θ and sin θ. Rotations of bonded particles are small, and the
-// library calls cost more than the whole closed-form bond update, so for
-// |θ| < 1/8 the Taylor series is summed to θ^12 and θ^13: the first omitted
-// terms are below θ^14/14! < 1e-22, far under one ulp of the result.
-// Deterministic: the same θ always gives the same bits, also when two
-// particles are evaluated together (T = Lanes below: the same operations
-// per lane; measured 5 % off the whole bond stage).
-constexpr double kSeriesLimit = 0.125;
-template <class T>
-inline void cos_sin_series(T t, T& c, T& s) {
-  const T t2 = t * t;
-  c = 1.0 + t2 * (-1.0 / 2 + t2 * (1.0 / 24 + t2 * (-1.0 / 720 + t2 * (1.0 / 40320 + t2 * (-1.0 / 3628800 +
-                                                                                   t2 * (1.0 / 479001600))))));
-  s = t * (1.0 + t2 * (-1.0 / 6 + t2 * (1.0 / 120 + t2 * (-1.0 / 5040 + t2 * (1.0 / 362880 + t2 * (-1.0 / 39916800 +
-                                                                                   t2 * (1.0 / 6227020800.0)))))));
-}
-inline void cos_sin(double t, double& c, double& s) {
-  if (std::abs(t) >= kSeriesLimit) {
-    c = std::cos(t);
-    s = std::sin(t);
-    return;
-  }
-  cos_sin_series(t, c, s);
-}
-} // namespace
 
 // ---- The closed-form step, written once for one bond (T = double) and for
 // two bonds side by side in one SSE2 register (T = Lanes, the GCC/Clang
@@ -93,7 +64,7 @@ struct EdgeState {
 };
 
 template <class T>
-DEM_HOT_INLINE EdgeState<T> edge_state(const EdgeInput<T>& g) {
+DEM_ALWAYS_INLINE EdgeState<T> edge_state(const EdgeInput<T>& g) {
   // In the master's edge frame (local components along t, p) the slave's
   // material point of the edge midpoint sits at R(−θm)(c_s − c_m) +
   // R(θs − θm)·mid_slave, the master's at mid_master, and the end points are
@@ -132,7 +103,7 @@ DEM_HOT_INLINE EdgeState<T> edge_state(const EdgeInput<T>& g) {
 // convex in ξ along the linear distribution, max(f1, f2) ≤ 0 there means
 // every point is elastic. Returns max(f1, f2) at the ends.
 template <class T>
-DEM_HOT_INLINE T end_point_yield(const EdgeInput<T>& g, const EdgeState<T>& e, double tan_gamma, double tan_phi) {
+DEM_ALWAYS_INLINE T end_point_yield(const EdgeInput<T>& g, const EdgeState<T>& e, double tan_gamma, double tan_phi) {
   const T sn_a = g.K_n * (e.un - 0.5 * e.dn), sn_b = g.K_n * (e.un + 0.5 * e.dn);
   const T tau_a = lane_abs(g.K_t * (e.ut - 0.5 * e.dt)), tau_b = lane_abs(g.K_t * (e.ut + 0.5 * e.dt));
   const T f1 = lane_max(sn_a + tau_a * tan_gamma, sn_b + tau_b * tan_gamma) - g.sigma_n_max;
@@ -150,7 +121,7 @@ struct Resultant {
 // mid) × F_k. Master: ΣF and arm × ΣF + couple; slave: the opposite force at
 // the same points, so −(arm_slave × ΣF + couple).
 template <class T>
-DEM_HOT_INLINE Resultant<T> resultant_of(const EdgeState<T>& e, T f_t, T f_p, T couple) {
+DEM_ALWAYS_INLINE Resultant<T> resultant_of(const EdgeState<T>& e, T f_t, T f_p, T couple) {
   Resultant<T> r;
   r.fx = -(f_t * e.tx + f_p * e.px);
   r.fy = -(f_t * e.ty + f_p * e.py);
@@ -163,7 +134,7 @@ DEM_HOT_INLINE Resultant<T> resultant_of(const EdgeState<T>& e, T f_t, T f_p, T 
 // d/dΔθ of Σ w ½ξ_k (σ_n,k Δ_n + σ_t,k Δ_t) gives −h (X_n cos Δθ + X_t sin Δθ),
 // X = Σ w ½ξ_k σ_k; couple_n = −h X_n, couple_t = −h X_t.
 template <class T>
-DEM_HOT_INLINE T conjugate_couple(const EdgeState<T>& e, T couple_n, T couple_t) {
+DEM_ALWAYS_INLINE T conjugate_couple(const EdgeState<T>& e, T couple_n, T couple_t) {
   return e.c * couple_n + e.s * couple_t;
 }
 
@@ -172,7 +143,7 @@ DEM_HOT_INLINE T conjugate_couple(const EdgeState<T>& e, T couple_n, T couple_t)
 // point k about the midpoint is ξ_k (h/2) t, so the couple is
 // (h/2) (Σ ξ_k F_k)_p with F_p = −h σ_n.
 template <class T>
-DEM_HOT_INLINE Resultant<T> closed_form_resultant(const EdgeInput<T>& g, const EdgeState<T>& e, double xi2_mean) {
+DEM_ALWAYS_INLINE Resultant<T> closed_form_resultant(const EdgeInput<T>& g, const EdgeState<T>& e, double xi2_mean) {
   const T couple_n = -0.25 * g.h * g.h * g.K_n * e.dn * xi2_mean;
   const T couple_t = -0.25 * g.h * g.h * g.K_t * e.dt * xi2_mean;
   return resultant_of(e, g.h * g.K_t * e.ut, -g.h * g.K_n * e.un, conjugate_couple(e, couple_n, couple_t));
@@ -181,7 +152,7 @@ DEM_HOT_INLINE Resultant<T> closed_form_resultant(const EdgeInput<T>& g, const E
 // Elastic energy of a never-yielded interface (J/m) from its mean relative
 // displacement and end-point difference: (1/n_ip) Σ (ū + ξ_k Δ/2)² = ū² + ⟨ξ²⟩ Δ²/4.
 template <class T>
-DEM_HOT_INLINE T virgin_energy(T h, T K_n, T K_t, T un, T dn, T ut, T dt, double xi2_mean) {
+DEM_ALWAYS_INLINE T virgin_energy(T h, T K_n, T K_t, T un, T dn, T ut, T dt, double xi2_mean) {
   return 0.5 * h * (K_n * (un * un + 0.25 * xi2_mean * dn * dn) + K_t * (ut * ut + 0.25 * xi2_mean * dt * dt));
 }
 
@@ -199,7 +170,7 @@ struct RestingSumsOf {
 // the reference: Σσ = S + K (n D + Σx E), Σxσ = X + K (Σx D + Σx² E),
 // Σσ² = Q + 2K (D S + E X) + K² (n D² + 2 D E Σx + E² Σx²).
 template <class T>
-DEM_HOT_INLINE RestingSumsOf<T> resting_sums_of(const RestingRef<T>& r, T K_n, T K_t, T Dn, T Dt, T En, T Et, double n,
+DEM_ALWAYS_INLINE RestingSumsOf<T> resting_sums_of(const RestingRef<T>& r, T K_n, T K_t, T Dn, T Dt, T En, T Et, double n,
                                                 double sx, double sxx) {
   RestingSumsOf<T> s;
   s.sn = r.S_n + K_n * (n * Dn + sx * En);
@@ -213,7 +184,7 @@ DEM_HOT_INLINE RestingSumsOf<T> resting_sums_of(const RestingRef<T>& r, T K_n, T
 // Elastic bound of a resting bond (see resting_step): the two left-hand
 // sides, to be compared with the margins m1, m2.
 template <class T>
-DEM_HOT_INLINE void resting_bound(T K_n, T K_t, T Dn, T Dt, T En, T Et, double x_max, double tan_gamma, double tan_phi,
+DEM_ALWAYS_INLINE void resting_bound(T K_n, T K_t, T Dn, T Dt, T En, T Et, double x_max, double tan_gamma, double tan_phi,
                                   T& rise1, T& rise2) {
   const T a = K_n * (Dn + x_max * lane_abs(En));
   const T bt = K_t * (lane_abs(Dt) + x_max * lane_abs(Et));
@@ -226,7 +197,7 @@ DEM_HOT_INLINE void resting_bound(T K_n, T K_t, T Dn, T Dt, T En, T Et, double x
 namespace interface_kernels {
 
 template <class Frame, class Hot>
-DEM_HOT_INLINE EdgeInput<double> edge_input(const Hot& g, const Frame& M, const Frame& S) {
+DEM_ALWAYS_INLINE EdgeInput<double> edge_input(const Hot& g, const Frame& M, const Frame& S) {
   return {g.t0.x, g.t0.y, g.mid_master.x, g.mid_master.y, g.mid_slave.x, g.mid_slave.y, g.h, g.K_n, g.K_t,
           g.sigma_n_max, g.sigma_t_max, M.x, M.y, M.c, M.s, S.x, S.y, S.c, S.s};
 }
@@ -234,7 +205,7 @@ DEM_HOT_INLINE EdgeInput<double> edge_input(const Hot& g, const Frame& M, const 
 // The lanes of a pair that completed (bit k of ok): resultant, last ū, Δ
 // and energy of bond k.
 template <class Last>
-DEM_HOT_INLINE void store_pair(unsigned ok, const Resultant<Lanes>& r, const EdgeState<Lanes>& e, Lanes w,
+DEM_ALWAYS_INLINE void store_pair(unsigned ok, const Resultant<Lanes>& r, const EdgeState<Lanes>& e, Lanes w,
                                       std::span<BondForce> out, Last* last, double energy[2]) {
   for (unsigned k = 0; k < 2; ++k) {
     if (!(ok & (1u << k))) continue;
@@ -249,7 +220,7 @@ DEM_HOT_INLINE void store_pair(unsigned ok, const Resultant<Lanes>& r, const Edg
 
 // Bonds b and b + 1 and their particles' frames in two lanes.
 template <class Hot, class Frame>
-DEM_HOT_INLINE EdgeInput<Lanes> pair_input(const std::vector<Hot>& hot, const std::vector<Frame>& frame,
+DEM_ALWAYS_INLINE EdgeInput<Lanes> pair_input(const std::vector<Hot>& hot, const std::vector<Frame>& frame,
                                                   std::size_t b) {
   const Hot& g0 = hot[b];
   const Hot& g1 = hot[b + 1];
@@ -335,7 +306,7 @@ inline RestingRef<double> resting_ref(const Rec& r) {
 
 } // namespace interface_kernels
 
-DEM_HOT_INLINE InterfaceBondModel::EdgeKinematics InterfaceBondModel::kinematics(std::size_t b) const {
+DEM_ALWAYS_INLINE InterfaceBondModel::EdgeKinematics InterfaceBondModel::kinematics(std::size_t b) const {
   using namespace interface_kernels;
   const BondHot& g = hot_[b];
   const EdgeState<double> s = edge_state(
