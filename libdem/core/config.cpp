@@ -316,10 +316,13 @@ void Schema::load_map_entry(const YAML::Node& key_node, const YAML::Node& value,
     const std::string key = path.empty() ? name : path + "." + name;
     const Location at = location_of(key_node, file);
     if (const Field* f = find(key)) {
-      // A key may be given once per file; a later file (one that includes
-      // the earlier) overrides it.
-      if (auto prev = set_at_.find(key); prev != set_at_.end() && prev->second.file == file)
+      // A key may be given once per file, however it is written (yaml-cpp
+      // keeps both entries of a repeated key; a section may be split, as the
+      // resolved config splits `run:`, but not repeat a key); a later file
+      // (one that includes the earlier) overrides it.
+      if (auto prev = given_at_.find(key); prev != given_at_.end() && prev->second.file == file)
         throw ConfigError(at, full(key), "given twice (first at line " + std::to_string(prev->second.line) + ")");
+      given_at_[key] = at;
       if (f->type == "list") {
         if (!value.IsSequence() && !value.IsNull())
           throw ConfigError(at, full(key), "expected a list of maps (lines starting with '- ')");
@@ -369,6 +372,14 @@ void Schema::load_node(const YAML::Node& root, const std::string& file) {
     // `include: [a.yaml, b.yaml]` loads those files first, in order; the
     // including file's own keys then override theirs. Paths inside an
     // included file resolve against that file's folder.
+    int include_line = 0;
+    for (const auto& kv : root)
+      if (kv.first.IsScalar() && kv.first.Scalar() == "include") {
+        const Location at = location_of(kv.first, file);
+        if (include_line > 0)
+          throw ConfigError(at, "include", "given twice (first at line " + std::to_string(include_line) + ")");
+        include_line = at.line;
+      }
     const YAML::Node inc = root["include"];
     if (!inc.IsSequence() && !inc.IsScalar())
       throw ConfigError(location_of(inc, file), "include", "expected a file or a list of files");

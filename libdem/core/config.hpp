@@ -133,6 +133,8 @@ private:
   std::string base_dir_; // folder of the config file, for relative paths
   std::vector<Field> fields_;
   std::map<std::string, Location> set_at_;
+  // Where each key was last written in a file, also empty (duplicate check).
+  std::map<std::string, Location> given_at_;
   // Item schemas of list fields, by the list's key, as created by loading.
   std::map<std::string, std::vector<std::unique_ptr<Schema>>> items_;
   std::shared_ptr<void> keepalive_;

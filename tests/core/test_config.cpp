@@ -91,6 +91,35 @@ TEST_CASE("config: errors name file, line and key", "[core][config]") {
   CHECK(error_of("count: 3\ncount: 4\n").find("count") != std::string::npos);
 }
 
+TEST_CASE("config: a key given twice in one file is refused at the second, naming the first (issue 26)",
+          "[core][config]") {
+  // yaml-cpp keeps both entries of a repeated key; every key is refused the second time, however written.
+  CHECK(error_of("count: 3\nflag: true\ncount: 4\n") == "t.yaml:3: count: given twice (first at line 1)");
+  CHECK(error_of("domain:\n  width: 0.1\ncount: 3\ndomain:\n  width: 0.2\n") ==
+        "t.yaml:5: domain.width: given twice (first at line 2)");
+  CHECK(error_of("domain: {width: 0.1, width: 0.2}\n") == "t.yaml:1: domain.width: given twice (first at line 1)");
+  CHECK(error_of("items:\n  - name: a\n    value: 1\n    name: b\n") ==
+        "t.yaml:4: items[0].name: given twice (first at line 2)");
+  // The same key as a section and as a dotted key is the same key.
+  CHECK(error_of("domain:\n  width: 0.1\ndomain.width: 0.2\n") == "t.yaml:3: domain.width: given twice (first at line 2)");
+  // Also when the first was an empty placeholder of a required key.
+  std::string mesh;
+  Schema r;
+  r.required_path("mesh.file", &mesh, "required input");
+  CHECK_THROWS_WITH(r.load_text("mesh:\n  file:\nmesh.file: m.vtp\n", "t.yaml"),
+                    "t.yaml:3: mesh.file: given twice (first at line 2)");
+  // A section may be split over the file (the resolved config of dem-solve
+  // splits run:), as long as no key repeats.
+  long long a = 0, b = 0, x = 0;
+  Schema split;
+  split.integer("run.a", &a, "a");
+  split.integer("x", &x, "x");
+  split.integer("run.b", &b, "b");
+  CHECK(split.resolved_yaml() == "run:\n  a: 0\nx: 0\nrun:\n  b: 0\n");
+  split.load_text("run:\n  a: 1\nx: 2\nrun:\n  b: 3\n", "t.yaml");
+  CHECK((a == 1 && x == 2 && b == 3));
+}
+
 TEST_CASE("config: printed defaults load back to the same resolved config", "[core][config]") {
   Demo d1, d2;
   Schema s1, s2;
@@ -146,6 +175,22 @@ TEST_CASE("config: include loads other files first and the includer overrides", 
   Schema s3;
   declare(s3, d3);
   CHECK_THROWS_WITH(s3.load_file(dir + "/loop.yaml", {}), Catch::Contains("nested more than 8"));
+
+  // A key given twice in an included file is refused there; the includer
+  // giving a key of an included file again is the override, not a repeat.
+  write(dir + "/sub/twice.yaml", "count: 5\nmode: slow\ncount: 6\n");
+  write(dir + "/twice.yaml", "include: [sub/twice.yaml]\ncount: 9\n");
+  Demo d4;
+  Schema s4;
+  declare(s4, d4);
+  CHECK_THROWS_WITH(s4.load_file(dir + "/twice.yaml", {}),
+                    dir + "/sub/twice.yaml:3: count: given twice (first at line 1)");
+  write(dir + "/include_twice.yaml", "include: [sub/base.yaml]\ncount: 9\ninclude: [sub/twice.yaml]\n");
+  Demo d5;
+  Schema s5;
+  declare(s5, d5);
+  CHECK_THROWS_WITH(s5.load_file(dir + "/include_twice.yaml", {}),
+                    dir + "/include_twice.yaml:3: include: given twice (first at line 1)");
 }
 
 TEST_CASE("config: an empty optional path means none, an empty required path is refused", "[core][config]") {
