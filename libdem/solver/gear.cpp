@@ -35,14 +35,6 @@ int derivative_count(Scheme s) {
   return 3;
 }
 
-Scheme scheme_from_name(const std::string& name) {
-  if (name == "gear6") return Scheme::gear6;
-  if (name == "gear5") return Scheme::gear5;
-  if (name == "gear4") return Scheme::gear4;
-  if (name == "verlet") return Scheme::verlet;
-  throw Error(ExitCode::bad_config, "unknown integrator '" + name + "'");
-}
-
 std::string scheme_name(Scheme s) {
   switch (s) {
   case Scheme::gear4: return "gear4";

@@ -17,7 +17,6 @@ enum class Scheme { gear4, gear5, gear6, verlet };
 
 // Number of stored derivatives (including position) of a scheme.
 int derivative_count(Scheme s);
-Scheme scheme_from_name(const std::string& name); // "gear6", "gear5", "gear4", "verlet"
 std::string scheme_name(Scheme s);
 
 struct DofArrays {
