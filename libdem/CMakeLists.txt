@@ -76,8 +76,13 @@ add_library(dem_scene STATIC
   scene/checkpoint.cpp
   scene/demo_meshes.cpp
   scene/load_rate_controller.cpp
+  scene/history_writer.cpp
+  scene/run_checks.cpp
+  scene/run_directory.cpp
+  scene/run_snapshots.cpp
   scene/scene_config.cpp
   scene/scene_run.cpp
+  scene/scene_solver.cpp
   scene/uniaxial_test.cpp
 )
 target_link_libraries(dem_scene PUBLIC dem_bonds PRIVATE dem_warnings)

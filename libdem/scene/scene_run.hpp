@@ -1,7 +1,10 @@
 #pragma once
 // The body of dem-solve: from a loaded scene config to a finished run
-// directory (docs/solver.md, "Run directory").
+// directory (docs/solver.md, "Run directory"). Sources: scene_solver.cpp
+// (the solver of a scene), scene_run.cpp (the loop), run_directory.cpp,
+// history_writer.cpp, run_snapshots.cpp, run_checks.cpp (what the loop uses).
 #include "libdem/core/config.hpp"
+#include "libdem/scene/run_checks.hpp"
 #include "libdem/scene/scene_config.hpp"
 #include "libdem/solver/solver.hpp"
 
@@ -15,26 +18,16 @@ namespace dem {
 // written.
 std::unique_ptr<Solver> make_scene_solver(const SceneConfig& cfg, const config::Schema& schema, ParticleMesh* mesh_out);
 
-// Runs the scene and writes the run directory. Returns the exit code
-// (0, or ExitCode::unstable after writing the last good state).
+// Runs the scene and writes the run directory. Every failure is an Error
+// with its exit code (ExitCode::unstable after writing the last good state).
 // With `restart_dir`, continues that run from its checkpoint instead
 // (docs/robustness.md): the config must have been loaded from its
 // config.yaml (load_restart_config); nothing but the outputs still to come is
 // written. Exits with ExitCode::interrupted after SIGINT/SIGTERM.
-int run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, const std::string& tool_name,
-              const std::string& restart_dir = "");
+void run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force, const std::string& tool_name,
+               const std::string& restart_dir = "");
 
 // Loads RUN_DIR/config.yaml (the resolved config of the run) into `schema`.
 void load_restart_config(config::Schema& schema, const std::string& run_dir);
-
-// |error| / scale of the energy ledger (infinite for a non-zero error at
-// zero scale, NaN for a NaN error).
-double energy_balance_relative(double error, double scale);
-
-// The line status.txt adds when a finished run's energy balance error is
-// more than `tolerance` of `scale` (Solver::energy_scale): the run is not to
-// be trusted (time step too large for the scene, or a mechanism). Empty when
-// within the tolerance or when the tolerance is 0.
-std::string energy_balance_warning(double error, double scale, double tolerance);
 
 } // namespace dem

@@ -33,10 +33,12 @@ int main(int argc, char** argv) {
                          "--restart RUN_DIR takes the run's own config: no --config, --set or --force");
       dem::load_restart_config(schema, run_dir);
       dem::validate_scene_config(schema, cfg, /*resolved=*/true);
-      return dem::run_scene(cfg, schema, false, "dem-solve", run_dir);
+      dem::run_scene(cfg, schema, false, "dem-solve", run_dir);
+      return 0;
     }
     schema.load_file(cl.config_file, cl.overrides);
     dem::validate_scene_config(schema, cfg);
-    return dem::run_scene(cfg, schema, cl.force, "dem-solve");
+    dem::run_scene(cfg, schema, cl.force, "dem-solve");
+    return 0;
   });
 }

@@ -1,0 +1,43 @@
+#pragma once
+// The run directory of dem-solve (docs/solver.md, "Run directory";
+// docs/file-formats.md): config.yaml (the resolved config), provenance.yaml,
+// history.csv, status.txt, snapshots/step_*.dsnap, final.dsnap, and while
+// running checkpoint.dsnap (and snapshot_last_good.dsnap after an
+// instability). Every file is written atomically.
+#include <cstddef>
+#include <string>
+
+namespace dem {
+
+class RunDirectory {
+public:
+  // A new run: the folder is created (or, with `force`, what dem-solve
+  // writes there is removed, so that no file of an earlier run mixes with the
+  // new one), then config.yaml and provenance.yaml are written. Refused
+  // without `force` if the folder holds outputs.
+  static RunDirectory create(const std::string& run_dir, bool force, const std::string& config_text,
+                             const std::string& provenance);
+  // An interrupted run to continue: its config.yaml must re-resolve to
+  // `config_text` and its checkpoint must exist; the temporaries of a write
+  // that was killed are removed. Nothing else is touched.
+  static RunDirectory reopen(const std::string& run_dir, const std::string& config_text);
+
+  // `name` inside the folder.
+  std::string file(const std::string& name) const { return dir_ + name; }
+  // snapshots/step_<10 digits>.dsnap
+  std::string snapshot_file(std::size_t step) const;
+  // Writes `name` atomically.
+  void write(const std::string& name, const std::string& bytes) const;
+  // The folder as the user gave it (for messages such as the restart hint).
+  std::string given() const { return dir_.substr(0, dir_.size() - 1); }
+
+private:
+  explicit RunDirectory(std::string dir) : dir_(std::move(dir)) {}
+  std::string dir_; // with a trailing '/'
+};
+
+// provenance.yaml of a run.
+std::string run_provenance(const std::string& tool, const std::string& tool_version, const std::string& config_hash,
+                           const std::string& seed, const std::string& mesh_file, const std::string& mesh_config_hash);
+
+} // namespace dem
