@@ -8,7 +8,9 @@
 #
 #   bench/refactor/config_bytes.sh BUILD_DIR OUT_DIR
 #
-# Writes OUT_DIR/*.txt; compare two builds with diff -r.
+# Writes OUT_DIR/*.txt and prints their SHA-256; compare two builds with diff -r,
+# or the printed lines with bench/refactor/config_bytes.txt (the bad.* lines
+# change whenever a bad-config case is added: each case is one "== FILE" block).
 set -euo pipefail
 build=$(cd "$1" && pwd); out=$2
 src=$(cd "$(dirname "$0")/../.." && pwd)
