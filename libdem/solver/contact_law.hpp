@@ -35,6 +35,19 @@ struct PairBodies {
   double di = 0.0, dj = 0.0; // equivalent diameters
 };
 
+// The kinematics of the pair (i, j) from the solver's pose and velocity
+// arrays x, v (3N each: x, y, θ blocks of n); masses and diameters are left 0.
+inline PairBodies pair_kinematics(const double* x, const double* v, std::size_t n, std::size_t i, std::size_t j) {
+  PairBodies b;
+  b.ci = {x[i], x[n + i]};
+  b.cj = {x[j], x[n + j]};
+  b.vi = {v[i], v[n + i]};
+  b.vj = {v[j], v[n + j]};
+  b.wi = v[2 * n + i];
+  b.wj = v[2 * n + j];
+  return b;
+}
+
 struct ContactForce {
   Vec2 on_j;         // total force on j (−on_j on i), acting at the overlap centroid
   Vec2 elastic_on_j; // its conservative part (E_p·A_p/d_c·n and the tangential spring)

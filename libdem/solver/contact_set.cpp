@@ -160,13 +160,7 @@ void ContactSet::evaluate(Particles& p, const double* x, const double* v, const 
         spring_[c] = 0.0;
         continue;
       }
-      PairBodies b;
-      b.ci = {x[i], x[n + i]};
-      b.cj = {x[j], x[n + j]};
-      b.vi = {v[i], v[n + i]};
-      b.vj = {v[j], v[n + j]};
-      b.wi = v[2 * n + i];
-      b.wj = v[2 * n + j];
+      PairBodies b = pair_kinematics(x, v, n, i, j);
       b.mi = p.mass[i];
       b.mj = p.mass[j];
       b.di = p.diameter[i];

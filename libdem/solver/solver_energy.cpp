@@ -56,14 +56,7 @@ StepResult Solver::account_energy() {
   for (const std::uint32_t c : cs.near()) {
     if (!cs.touching(c)) continue;
     const std::size_t i = key_first(cs.keys()[c]), j = key_second(cs.keys()[c]);
-    PairBodies b;
-    b.ci = {x[i], x[n_ + i]};
-    b.cj = {x[j], x[n_ + j]};
-    b.vi = {v[i], v[n_ + i]};
-    b.vj = {v[j], v[n_ + j]};
-    b.wi = v[2 * n_ + i];
-    b.wj = v[2 * n_ + j];
-    const Vec2 vr = relative_velocity_at(b, cs.point(c));
+    const Vec2 vr = relative_velocity_at(pair_kinematics(x, v, n_, i, j), cs.point(c));
     p_el -= dot(cs.elastic_force(c), vr);
     p_diss -= dot(cs.force(c) - cs.elastic_force(c), vr);
   }
