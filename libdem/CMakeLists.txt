@@ -48,6 +48,7 @@ add_library(dem_solver STATIC
   solver/gear.cpp
   solver/kinematics.cpp
   solver/particles.cpp
+  solver/platens.cpp
   solver/solver.cpp
   solver/solver_energy.cpp
   solver/solver_state.cpp

@@ -2,7 +2,9 @@
 # Fingerprints of the runs a refactor must not change (issue 21's acceptance):
 # the §4.4 tension test ④ (40 × 40 cm), the §4.4.2 compression with
 # unrestricted platens, and a §5 compression of the 75 × 75 cm microstructure
-# sample s1 to a fixed strain, each on every SIMD level this CPU has.
+# sample s1 to a fixed strain, each on every SIMD level this CPU has; and,
+# once, the two platens with a state of their own (④ with hinged platens, the
+# compression with friction platens).
 #
 #   bench/refactor/same_bytes.sh BUILD_DIR OUT_DIR > fingerprints.txt
 #
@@ -39,3 +41,9 @@ for level in "${levels[@]}"; do
     --set output.run_dir="$out/$level/s5_compression_s1" --force >/dev/null
   (cd "$out" && sha256sum "$level"/*/history.csv)
 done
+unset DEM_SIMD
+"$bin/dem-solve" --config "$src/configs/tests/tension_40x40_hinged.yaml" --set mesh.file="$out/plate_40x40.vtp" \
+  --set output.run_dir="$out/platens/tension_40x40_hinged" --force >/dev/null
+"$bin/dem-solve" --config "$src/configs/tests/compression_40x40_friction.yaml" --set mesh.file="$out/plate_40x40.vtp" \
+  --set output.run_dir="$out/platens/compression_40x40_friction" --force >/dev/null
+(cd "$out" && sha256sum platens/*/history.csv)

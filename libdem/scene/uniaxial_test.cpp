@@ -342,7 +342,8 @@ std::string UniaxialMonitor::row(const Solver& s) {
   for (std::size_t k = width_gauges_; k < gauges_.size(); ++k) out += fmt(elong_[k]);
   for (std::size_t k = width_gauges_; k < gauges_.size(); ++k) out += fmt(inelastic(k));
   if (cfg_.platen_rotation == PlatenRotation::free)
-    out += fmt(s.groups()[top_].hinge_angle) + fmt(s.groups()[bottom_].hinge_angle);
+    out += fmt(s.groups()[top_].hinged_platen ? s.groups()[top_].hinged_platen->angle : 0.0) +
+           fmt(s.groups()[bottom_].hinged_platen ? s.groups()[bottom_].hinged_platen->angle : 0.0);
   return out;
 }
 

@@ -119,14 +119,15 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
     if (g.mode[0] != DofMode::free || g.mode[1] == DofMode::free)
       throw Error(ExitCode::bad_config, key + ": platen friction needs a free x and a prescribed y");
     if (!(cfg.platen_stiffness > 0.0)) throw Error(ExitCode::bad_config, key + ": platen friction needs a stiffness");
-    g.friction = cfg.platen_friction;
+    FrictionPlaten& fp = g.friction_platen.emplace();
+    fp.mu = cfg.platen_friction;
     const bool top = cfg.side == SpecimenSide::top;
     for (std::uint32_t i : g.members) {
-      g.friction_stiffness.push_back(cfg.platen_stiffness * p.diameter[i]);
+      fp.stiffness.push_back(cfg.platen_stiffness * p.diameter[i]);
       // The face the platen touches: the particle's lowest (bottom) or
       // highest (top) point, measured from its centre.
-      g.friction_arm.push_back((top ? p.box[4 * i + 3] : p.box[4 * i + 1]) - position[n + i]);
-      g.friction_anchor.push_back(position[i]);
+      fp.arm.push_back((top ? p.box[4 * i + 3] : p.box[4 * i + 1]) - position[n + i]);
+      fp.anchor.push_back(position[i]);
     }
   }
   if (cfg.platen_hinge) {
@@ -139,38 +140,17 @@ Group resolve_group(const GroupConfig& cfg, const std::string& key, const Partic
     double m_sum = 0.0, mx_sum = 0.0;
     for (std::uint32_t i : g.members) m_sum += p.mass[i], mx_sum += p.mass[i] * position[i];
     const double xc = mx_sum / m_sum;
+    HingedPlaten h;
     for (std::uint32_t i : g.members) {
-      g.hinge_arm.push_back(position[i] - xc);
-      g.hinge_inertia += p.mass[i] * (position[i] - xc) * (position[i] - xc);
-      g.hinge_inertia += p.inertia[i];
+      h.arm.push_back(position[i] - xc);
+      h.inertia += p.mass[i] * (position[i] - xc) * (position[i] - xc);
+      h.inertia += p.inertia[i];
     }
-    if (!(g.hinge_inertia > 0.0))
+    if (!(h.inertia > 0.0))
       throw Error(ExitCode::bad_config, key + ": a hinged platen needs members at two different x positions");
-    g.hinge = true;
+    g.hinged_platen = std::move(h);
   }
   return g;
-}
-
-void apply_platen_friction(Group& g, std::size_t n, const double* x, const double* f_int, const double* mass,
-                           const double* inv_mass, double a_y, double* f_ext, double* acc) {
-  for (std::size_t m = 0; m < g.members.size(); ++m) {
-    const std::size_t i = g.members[m];
-    // Support force in y: what the platen adds so that the particle follows
-    // the prescribed acceleration, m·a_y = f_int,y + f_ext,y + N. (A friction
-    // platen does not turn: uniaxial.platen_rotation = free is refused with it.)
-    const double normal = mass[i] * a_y - f_int[n + i] - f_ext[n + i];
-    const double limit = g.friction * std::abs(normal);
-    const double k = g.friction_stiffness[m];
-    double& anchor = g.friction_anchor[m];
-    double f = -k * (x[i] - anchor);
-    if (std::abs(f) > limit) { // slip: the spring stays at the Coulomb limit
-      f = f > 0.0 ? limit : -limit;
-      anchor = x[i] + f / k;
-    }
-    const double moment = -g.friction_arm[m] * f; // F_x applied at (x_i, y_i + arm): r × F = −arm·F_x
-    f_ext[i] += f, acc[i] += f * inv_mass[i];
-    f_ext[2 * n + i] += moment, acc[2 * n + i] += moment * inv_mass[2 * n + i];
-  }
 }
 
 } // namespace dem

@@ -4,11 +4,13 @@
 // prescribed velocity history, per degree of freedom (x, y, θ); or it carries
 // an external force. The paper's strain-driven loading (§4.4, after its ref.
 // [33]) is a linear ramp of the velocity from 0 to its final value.
+#include "libdem/solver/platens.hpp"
 #include "libdem/geometry/vec2.hpp"
 #include "libdem/solver/particles.hpp"
 
 #include <cstdint>
 #include <string>
+#include <optional>
 #include <vector>
 
 namespace dem {
@@ -73,28 +75,10 @@ struct Group {
   VelocityProfile profile[3];
   double force[3] = {0.0, 0.0, 0.0}; // total, shared equally among members
   double force_ramp_time = 0.0;      // s
-  // Platen friction (GroupConfig::platen_friction), per member: the stick
-  // stiffness k_s (N/m), the lever arm from the centre to the platen face in
-  // y (m) and the x position at which the stick spring is relaxed (state,
-  // moved by slip; checkpointed by the solver).
-  double friction = 0.0;
-  std::vector<double> friction_stiffness, friction_arm, friction_anchor;
-  // Hinged platen (GroupConfig::platen_hinge): the members are carried by a
-  // rigid, massless platen that follows the prescribed y motion at the
-  // members' mass centre x_c and turns freely about it, so it transmits no
-  // moment (the rotating boundary of a tension test; the paper's rows are
-  // non-rotating). Member m's y is then
-  //   y_m = y0_m + s(t) + φ·a_m,  a_m = x0_m − x_c  (small rotation),
-  // and, the members being glued (x and rotation fixed), θ_m = φ. φ obeys
-  // J φ̈ = M with J = Σ (m_m a_m² + I_m) and M = Σ (a_m f_y,m + M_m); Σ m_m a_m = 0
-  // by the choice of x_c, so the platen's translation does not enter. The
-  // members' x stay as prescribed (the row is one particle thick, so the
-  // x shift −φ (y_m − y_c) of a turning row is left out). φ, φ̇, φ̈ are
-  // advanced by velocity Verlet (state, checkpointed).
-  bool hinge = false;
-  std::vector<double> hinge_arm; // a_m per member, m
-  double hinge_inertia = 0.0;    // J, kg·m²/m
-  double hinge_angle = 0.0, hinge_rate = 0.0, hinge_accel = 0.0; // φ (rad), φ̇, φ̈
+  // The platen that loads the group, if any (platens.hpp; uniaxial test):
+  // friction on the members' free x, or a hinged line carrying them.
+  std::optional<FrictionPlaten> friction_platen;
+  std::optional<HingedPlaten> hinged_platen;
   // Fraction of the force applied at time t.
   double force_factor(double t) const { return force_ramp_time > 0.0 && t < force_ramp_time ? t / force_ramp_time : 1.0; }
 };
@@ -103,16 +87,5 @@ struct Group {
 // Throws ConfigError-like Error(bad_config) with `key` if it selects nothing.
 Group resolve_group(const GroupConfig& cfg, const std::string& key, const Particles& p,
                     const std::vector<double>& position);
-
-// Coulomb friction of a platen on the members of `g` (g.friction > 0): a
-// stick spring F_x = −k_s·(x − a) limited to |F_x| ≤ μ·|N|, N the support
-// force of the platen on the particle in y (from the interaction forces
-// `f_int`, the particle's mass and the prescribed y acceleration `a_y`);
-// beyond the limit the particle slides and the anchor a follows it. F_x acts
-// at the platen face, so it also exerts the moment −arm·F_x. Adds to `f_ext`
-// (3N: x, y, θ blocks), so the solver's ledger counts its work as external,
-// and the matching accelerations to `acc` (which already hold the rest).
-void apply_platen_friction(Group& g, std::size_t n, const double* x, const double* f_int, const double* mass,
-                           const double* inv_mass, double a_y, double* f_ext, double* acc);
 
 } // namespace dem

@@ -101,7 +101,7 @@ Solver::Solver(Particles particles, std::vector<double> position, SolverSettings
   }
 
   for (const Group& grp : groups_)
-    if (grp.force[0] != 0.0 || grp.force[1] != 0.0 || grp.force[2] != 0.0 || grp.friction > 0.0)
+    if (grp.force[0] != 0.0 || grp.force[1] != 0.0 || grp.force[2] != 0.0 || grp.friction_platen)
       has_external_forces_ = true; // platen friction enters as an external force (kinematics.hpp)
   for (std::size_t k = 0; k < 3 * n_; ++k)
     if (prescribed_by_[k] != 0) prescribed_dofs_.push_back(static_cast<std::uint32_t>(k));
@@ -206,37 +206,9 @@ void Solver::predict() { integrator_predict(settings_.scheme, dofs(), dt_); }
 
 void Solver::correct() { integrator_correct(settings_.scheme, dofs(), accel_.data(), dt_); }
 
-// Hinged platens (kinematics.hpp), velocity Verlet: φ_{n+1} = φ + Δt φ̇ +
-// ½Δt² φ̈ before the step's forces, with the predicted rate φ̇ + Δt φ̈ for the
-// predictor's velocities; advance_hinges() completes the rate once φ̈_{n+1}
-// is known.
 void Solver::predict_hinges() {
-  for (Group& grp : groups_) {
-    if (!grp.hinge) continue;
-    grp.hinge_angle += dt_ * grp.hinge_rate + 0.5 * dt_ * dt_ * grp.hinge_accel;
-    grp.hinge_rate += dt_ * grp.hinge_accel;
-  }
-}
-
-// φ̈ = M/J from the forces just gathered (M = Σ a_m f_y,m, external forces
-// on the members included), the members' y accelerations a(t) + a_m φ̈, and,
-// within a step, φ̇_{n+1} = φ̇_pred + ½Δt (φ̈_{n+1} − φ̈_n) (the trapezoid of
-// velocity Verlet). With φ̈ from the same forces the platen's support forces
-// have no moment about x_c, so it does no work through its rotation.
-void Solver::advance_hinges(double a_y_of_group_time, Group& grp, bool within_step) {
-  double moment = 0.0;
-  for (std::size_t m = 0; m < grp.members.size(); ++m) {
-    const std::size_t dof = n_ + grp.members[m];
-    moment += grp.hinge_arm[m] * (f_int_[dof] + f_ext_[dof]);
-    moment += f_int_[dof + n_] + f_ext_[dof + n_]; // the θ dof (glued members turn with the platen)
-  }
-  const double accel = moment / grp.hinge_inertia;
-  if (within_step) grp.hinge_rate += 0.5 * dt_ * (accel - grp.hinge_accel);
-  grp.hinge_accel = accel;
-  for (std::size_t m = 0; m < grp.members.size(); ++m) {
-    accel_[n_ + grp.members[m]] = a_y_of_group_time + grp.hinge_arm[m] * accel;
-    accel_[2 * n_ + grp.members[m]] = accel;
-  }
+  for (Group& grp : groups_)
+    if (grp.hinged_platen) predict_hinge(*grp.hinged_platen, dt_);
 }
 
 void Solver::impose_kinematics(double t) {
@@ -246,14 +218,16 @@ void Solver::impose_kinematics(double t) {
       if (grp.mode[c] == DofMode::free) continue;
       const Drive drive = grp.mode[c] == DofMode::velocity ? drive_at(grp.profile[c], clock_, t) : Drive{};
       const double s = drive.s, v = drive.v, a = drive.a;
-      // + the hinged platen's rotation (kinematics.hpp): y by φ·a_m, θ by φ.
-      const bool hinged_y = c == 1 && grp.hinge, hinged_theta = c == 2 && grp.hinge;
+      // + the hinged platen's rotation (platens.hpp): y by φ·a_m, θ by φ.
+      const HingedPlaten* h = grp.hinged_platen ? &*grp.hinged_platen : nullptr;
+      const bool hinged_y = c == 1 && h, hinged_theta = c == 2 && h;
+      const double angle = h ? h->angle : 0.0, rate = h ? h->rate : 0.0, hinge_accel = h ? h->accel : 0.0;
       for (std::size_t m = 0; m < grp.members.size(); ++m) {
         const std::size_t dof = static_cast<std::size_t>(c) * n_ + grp.members[m];
-        const double arm = hinged_y ? grp.hinge_arm[m] : hinged_theta ? 1.0 : 0.0;
-        d_[0][dof] = x0_[dof] + s + arm * grp.hinge_angle;
-        d_[1][dof] = v + arm * grp.hinge_rate;
-        d_[2][dof] = a + arm * grp.hinge_accel;
+        const double arm = hinged_y ? h->arm[m] : hinged_theta ? 1.0 : 0.0;
+        d_[0][dof] = x0_[dof] + s + arm * angle;
+        d_[1][dof] = v + arm * rate;
+        d_[2][dof] = a + arm * hinge_accel;
         for (std::size_t k = 3; k < static_cast<std::size_t>(values_); ++k) d_[k][dof] = 0.0;
       }
     }
@@ -416,14 +390,16 @@ void Solver::gather_forces(double t, bool within_step) {
   // Hinged platens (glued rows; a group is never both hinged and a friction
   // platen, kinematics.cpp).
   for (Group& grp : groups_)
-    if (grp.hinge)
-      advance_hinges(grp.mode[1] == DofMode::velocity ? drive_at(grp.profile[1], clock_, t).a : 0.0, grp, within_step);
+    if (grp.hinged_platen)
+      advance_hinge(*grp.hinged_platen, grp.members, n_, f_int_.data(), f_ext_.data(),
+                    grp.mode[1] == DofMode::velocity ? drive_at(grp.profile[1], clock_, t).a : 0.0, dt_, within_step,
+                    accel_.data());
   // Platen friction (uniaxial test), from the support forces just gathered;
   // it corrects the accelerations of its particles' free x and θ dofs
   // (kinematics.hpp), which the reactions above do not read.
   for (Group& grp : groups_)
-    if (grp.friction > 0.0)
-      apply_platen_friction(grp, n_, x, f_int_.data(), p_.mass.data(), im,
+    if (grp.friction_platen)
+      apply_platen_friction(*grp.friction_platen, grp.members, n_, x, f_int_.data(), p_.mass.data(), im,
                             grp.mode[1] == DofMode::velocity ? drive_at(grp.profile[1], clock_, t).a : 0.0,
                             f_ext_.data(), acc);
 }

@@ -16,8 +16,9 @@
 //
 // Sources, one job each: solver.cpp (the step and the stages it orders),
 // contact_set.{hpp,cpp} (stages 2–3: candidate pairs, overlaps, contact
-// forces), solver_energy.cpp (stage 7: the energy ledger and the stability
-// check), solver_state.cpp (snapshot records: save_state, load_state,
+// forces), platens.{hpp,cpp} (stage 5's platens: friction and hinged),
+// solver_energy.cpp (stage 7: the energy ledger and the stability check),
+// solver_state.cpp (snapshot records: save_state, load_state,
 // save_output_records).
 //
 // One step, in order (Solver::step):
@@ -28,8 +29,9 @@
 //   4. bonds         BondModel::update, one resultant per bond; exclusions
 //                    refreshed when bonds detach
 //   5. boundary      gather forces (Eq. 4–5), gravity, external group forces,
-//                    prescribed accelerations; group reactions; particle
-//                    damping of the free dofs (damping.hpp), if the scene has it
+//                    prescribed accelerations; group reactions; the platens
+//                    (hinged, friction: platens.hpp); particle damping of the
+//                    free dofs (damping.hpp), if the scene has it
 //   6. correct       integrator corrector; kinematic groups imposed again
 //   7. energy        kinetic energy, work integrals, stability check
 #include "libdem/solver/bond_model.hpp"
@@ -198,8 +200,7 @@ private:
   void bond_forces();
   // within_step: false for the forces at t = 0 (no hinge rate to advance).
   void gather_forces(double t, bool within_step = true);
-  void predict_hinges();
-  void advance_hinges(double a_y_of_group_time, Group& grp, bool within_step);
+  void predict_hinges(); // platens.hpp
   void update_external_forces(double t);
   void correct();
   StepResult account_energy();

@@ -62,18 +62,18 @@ double last(const csv::Table& t, const std::string& col) { return t.rows.back()[
 TEST_CASE("platen friction: stick spring up to mu|N|, slip moves the anchor, moment at the face", "[uniaxial][platen]") {
   // One particle, dofs x, y, θ (n = 1). The platen's normal force is the
   // support force in y: N = m·a_y − f_int,y − f_ext,y = −1000 N/m here.
-  Group g;
-  g.members = {0};
-  g.friction = 0.2;
-  g.friction_stiffness = {1.0e6};
-  g.friction_arm = {-0.005}; // bottom platen: the face is 5 mm below the centre
-  g.friction_anchor = {0.0};
+  const std::vector<std::uint32_t> members{0};
+  FrictionPlaten g;
+  g.mu = 0.2;
+  g.stiffness = {1.0e6};
+  g.arm = {-0.005}; // bottom platen: the face is 5 mm below the centre
+  g.anchor = {0.0};
   const double mass[3] = {0.25, 0.25, 2.0e-6}, inv_mass[3] = {4.0, 4.0, 5.0e5};
   const double f_int[3] = {0.0, 1000.0, 0.0};
   auto apply = [&](double x_pos) {
     const double x[3] = {x_pos, 0.0, 0.0};
     std::array<double, 3> f_ext{0.0, 0.0, 0.0}, acc{0.0, 0.0, 0.0};
-    apply_platen_friction(g, 1, x, f_int, mass, inv_mass, 0.0, f_ext.data(), acc.data());
+    apply_platen_friction(g, members, 1, x, f_int, mass, inv_mass, 0.0, f_ext.data(), acc.data());
     CHECK(f_ext[1] == 0.0);                             // no force in the normal direction
     CHECK(acc[0] == Approx(f_ext[0] * inv_mass[0]));    // accelerations follow the force
     CHECK(f_ext[2] == Approx(0.005 * f_ext[0]));        // r × F with r = (0, −5 mm)
@@ -82,12 +82,12 @@ TEST_CASE("platen friction: stick spring up to mu|N|, slip moves the anchor, mom
   };
   const double limit = 0.2 * 1000.0;
   CHECK(apply(1.0e-4) == Approx(-100.0));  // stick: −k·x
-  CHECK(g.friction_anchor[0] == 0.0);
+  CHECK(g.anchor[0] == 0.0);
   CHECK(apply(1.0e-3) == Approx(-limit));  // beyond μ|N|: slides at the limit
-  CHECK(g.friction_anchor[0] == Approx(1.0e-3 - limit / 1.0e6)); // the spring stays at the limit
+  CHECK(g.anchor[0] == Approx(1.0e-3 - limit / 1.0e6)); // the spring stays at the limit
   CHECK(apply(7.0e-4) == Approx(100.0));   // reversal: sticks again about the new anchor
   CHECK(apply(5.0e-4) == Approx(limit));   // and slides the other way
-  CHECK(g.friction_anchor[0] == Approx(5.0e-4 + limit / 1.0e6));
+  CHECK(g.anchor[0] == Approx(5.0e-4 + limit / 1.0e6));
 }
 
 TEST_CASE("friction platen in a compression run: sticks below 2·mu·N, slides with Coulomb's law above",
