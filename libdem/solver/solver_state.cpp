@@ -48,11 +48,11 @@ void Solver::save_state(Snapshot& s) const {
   // array of the output records (save_output_records).
   s.put_text("bond_model_state", std::move(bond_state));
   for (std::size_t g = 0; g < groups_.size(); ++g) // platen friction state (only scenes that have it)
-    if (groups_[g].friction > 0.0) s.put("group_" + std::to_string(g) + "_friction_anchor", groups_[g].friction_anchor);
+    if (groups_[g].friction_platen)
+      s.put("group_" + std::to_string(g) + "_friction_anchor", groups_[g].friction_platen->anchor);
   for (std::size_t g = 0; g < groups_.size(); ++g) // hinged platens: φ, φ̇, φ̈
-    if (groups_[g].hinge)
-      s.put("group_" + std::to_string(g) + "_hinge",
-            std::vector<double>{groups_[g].hinge_angle, groups_[g].hinge_rate, groups_[g].hinge_accel});
+    if (const auto& h = groups_[g].hinged_platen)
+      s.put("group_" + std::to_string(g) + "_hinge", std::vector<double>{h->angle, h->rate, h->accel});
 }
 
 void Solver::save_output_records(Snapshot& s) const {
@@ -157,12 +157,13 @@ void Solver::load_state(const Snapshot& s) {
   // Snapshots written before the output records existed named the model state "bond_state".
   if (bonds_) bonds_->load_state(s.text(s.has("bond_model_state") ? "bond_model_state" : "bond_state"));
   for (std::size_t g = 0; g < groups_.size(); ++g)
-    if (groups_[g].friction > 0.0)
-      groups_[g].friction_anchor = s.f64("group_" + std::to_string(g) + "_friction_anchor", groups_[g].members.size());
+    if (groups_[g].friction_platen)
+      groups_[g].friction_platen->anchor =
+          s.f64("group_" + std::to_string(g) + "_friction_anchor", groups_[g].members.size());
   for (std::size_t g = 0; g < groups_.size(); ++g)
-    if (groups_[g].hinge) {
+    if (auto& hp = groups_[g].hinged_platen) {
       const std::vector<double> h = s.f64("group_" + std::to_string(g) + "_hinge", 3);
-      groups_[g].hinge_angle = h[0], groups_[g].hinge_rate = h[1], groups_[g].hinge_accel = h[2];
+      hp->angle = h[0], hp->rate = h[1], hp->accel = h[2];
     }
   refresh_bond_exclusions();
   // The skin reference of the candidate list is part of the state: with it
