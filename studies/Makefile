@@ -13,11 +13,22 @@
 #   SETTINGS default (the scene configs' integrator and adaptive loading) or
 #            paper (Gear 6 at 5e-7 s; §5: the settings before issue 20), OUT
 #            and the report then get a -paper suffix (docs/time-to-solution.md)
-#   STUDIES  which study descriptions (names in descriptions/, without .yaml)
+#   STUDIES  which study descriptions: names in descriptions/ (without .yaml), or
+#            paths of description files (NAME.yaml) elsewhere
 #   OUT      output folder (default: <repo>/out/studies/<VARIANT>, ignored by git)
-#   BIN      folder of the four tools (default: <repo>/build/studies/bin)
+#   BIN      folder of the four tools (default: <repo>/build/release/bin, where
+#            the README builds them)
 #   RUN      prefix of every tool run (a batch scheduler's launcher), empty by default
+#   THREADS  OpenMP threads per run; default: under RUN the job's allocation
+#            ($SLURM_CPUS_PER_TASK, read inside the job), else 1
+#   JOB_NAME_FLAG  the launcher's option that names a job, followed directly by
+#            the name <study>.<run>.<step>: --job-name= by default when RUN starts
+#            with srun, else empty (no name); e.g. '-N ' for qsub, '-J ' for bsub
 #   PYTHON   interpreter with matplotlib (default /usr/bin/python3)
+# Relative paths in BIN, OUT and STUDIES are taken from the folder make was
+# started in (with make -C, the environment's PWD), not from studies/.
+# A dem-solve run interrupted by SIGTERM/SIGINT (scancel, a time limit, Ctrl-C)
+# leaves a checkpoint; the next make resumes it (scripts/step.sh, docs/studies.md).
 # The report's curves and measures come from the analysis package python/dem2d
 # (docs/python.md); a change there reruns the reports, not the runs.
 
@@ -28,12 +39,32 @@ SETTINGS    ?= default
 SUFFIX      := $(if $(filter paper,$(SETTINGS)),-paper,)
 STUDIES     ?= tension_size compression_platens micro_compression micro_tension beams_vs_interfaces
 OUT         ?= $(ROOT)/out/studies/$(VARIANT)$(SUFFIX)
-BIN         ?= $(ROOT)/build/studies/bin
+BIN         ?= $(ROOT)/build/release/bin
 RUN         ?=
+THREADS     ?=
+JOB_NAME_FLAG ?= $(if $(filter srun,$(notdir $(firstword $(RUN)))),--job-name=)
 PYTHON      ?= /usr/bin/python3
 SCRIPTS     := $(STUDIES_DIR)/scripts
 PACKAGE     := $(wildcard $(ROOT)/python/dem2d/*.py)
-DESCRIPTIONS := $(foreach s,$(STUDIES),$(STUDIES_DIR)/descriptions/$(s).yaml)
+
+# The folder make was started in: make -C changes into studies/ before reading
+# this file (CURDIR) but leaves the environment's PWD as the shell set it; -C
+# also turns on -w, which shows in MAKEFLAGS. Without -w, CURDIR is the folder.
+START_DIR := $(if $(and $(findstring w,$(filter-out -%,$(firstword $(MAKEFLAGS)))),$(PWD),$(wildcard $(PWD)/.)),$(PWD),$(CURDIR))
+absolute   = $(if $(filter /%,$(1)),$(1),$(abspath $(START_DIR)/$(1)))
+override BIN := $(call absolute,$(BIN))
+override OUT := $(call absolute,$(OUT))
+DESCRIPTIONS := $(foreach s,$(STUDIES),$(if $(filter %.yaml,$(s)),$(call absolute,$(s)),$(STUDIES_DIR)/descriptions/$(s).yaml))
+
+# Every tool run is `$(RUN) [job name] $(STEP) ... $(BIN)/TOOL ...` (studies.mk):
+# scripts/step.sh runs inside the job, so it reads the job's own allocation.
+ifneq ($(THREADS),)
+ifneq ($(shell case '$(THREADS)' in *[!0-9]*|0*) ;; *) echo ok ;; esac),ok)
+$(error THREADS must be a positive integer, not '$(THREADS)')
+endif
+endif
+STEP     := /bin/sh $(SCRIPTS)/step.sh --threads $(if $(THREADS),$(THREADS),$(if $(strip $(RUN)),auto,1))
+job_name  = $(if $(and $(strip $(RUN)),$(JOB_NAME_FLAG)),$(JOB_NAME_FLAG)$(1))
 
 ifeq ($(filter quick full,$(VARIANT)),)
 $(error VARIANT must be quick or full, not '$(VARIANT)')
