@@ -59,7 +59,7 @@ DESCRIPTIONS := $(foreach s,$(STUDIES),$(if $(filter %.yaml,$(s)),$(call absolut
 # Every tool run is `$(RUN) [job name] $(STEP) ... $(BIN)/TOOL ...` (studies.mk):
 # scripts/step.sh runs inside the job, so it reads the job's own allocation.
 ifneq ($(THREADS),)
-ifneq ($(shell case '$(THREADS)' in *[!0-9]*|0*) ;; *) echo ok ;; esac),ok)
+ifneq ($(shell echo '$(THREADS)' | grep -Ex '[1-9][0-9]*'),$(THREADS))
 $(error THREADS must be a positive integer, not '$(THREADS)')
 endif
 endif
