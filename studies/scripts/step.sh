@@ -129,6 +129,9 @@ if [ -n "$resume" ]; then
             echo "$me: $resume: no record of the inputs the checkpoint was written from ($stamp_file); starting the run afresh" >&2
         fi
     fi
+    # Afresh: a checkpoint left from other inputs must not pass for this run's if the new
+    # run fails before it replaces the run folder.
+    rm -f "$resume/checkpoint.dsnap" || exit 5
     printf '%s\n' "$stamp" > "$stamp_file.tmp.$$" && mv -f "$stamp_file.tmp.$$" "$stamp_file" || exit 5
 fi
 

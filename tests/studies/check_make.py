@@ -164,7 +164,8 @@ def settings(studies, out, bin_dir):
 # A fake dem-* tool: records every call (tool, arguments, OMP_NUM_THREADS, the fake srun's job
 # name, its parent's pid) in $FAKE_LOG and writes what the next step reads. dem-solve: with
 # FAKE_INTERRUPT=1 it leaves a checkpoint and exits 7, as dem-solve after SIGTERM; with
-# FAKE_REFUSE=1 --restart refuses (exit 4); with FAKE_WAIT=1 it waits for SIGTERM.
+# FAKE_REFUSE=1 --restart refuses (exit 4); with FAKE_FAIL=1 a run fails at once (exit 3, the run
+# folder untouched); with FAKE_WAIT=1 it waits for SIGTERM.
 FAKE_TOOL = r"""#!/bin/sh
 tool=$(basename "$0")
 echo "$tool|$*|omp=${OMP_NUM_THREADS:-}|job=${FAKE_SRUN_JOB:-}|ppid=$PPID" >> "$FAKE_LOG"
@@ -180,6 +181,7 @@ case $tool in
     dem-microstructure) cp "$dir/mesh.vtp" "$dir/micro.vtp" ;;
     dem-post) mkdir -p "$dir/post" ;;
     dem-solve)
+        [ -z "${FAKE_FAIL:-}" ] || { echo "$tool: error: bad config"; exit 3; }
         rm -rf "$dir/run"; mkdir -p "$dir/run"
         if [ -n "${FAKE_WAIT:-}" ]; then
             trap 'echo checkpoint > "$dir/run/checkpoint.dsnap"; echo "interrupted by signal 15" > "$dir/run/status.txt"; exit 7' TERM
@@ -382,6 +384,18 @@ def scheduler(studies, out, _bin=None):
     r = mk(solve_done)
     if r.returncode != 0 or solve_calls() != ["--config"] or "written from other inputs" not in r.stderr:
         fail("a checkpoint of other inputs: dem-solve %s: %s" % (solve_calls(), r.stderr[-500:]))
+    # ... and when that fresh run fails at once, the old checkpoint does not pass for the new inputs'.
+    interrupted()
+    with open(mesh, "w") as f:
+        f.write("mesh 3\n")
+    r = mk(solve_done, env={"FAKE_FAIL": "1"})
+    if r.returncode == 0:
+        fail("a fresh run that fails: make succeeded")
+    reset()
+    r = mk(solve_done)
+    if r.returncode != 0 or solve_calls() != ["--config"]:
+        fail("after a failed fresh run on new inputs, the old checkpoint was used: dem-solve %s: %s"
+             % (solve_calls(), r.stderr[-500:]))
     # No record of the inputs (a run started by an older Makefile): afresh.
     interrupted()
     os.remove(os.path.join(run_dir(tree), "solve.inputs"))
