@@ -2,9 +2,11 @@
 
 #include "libdem/bonds/interface_bonds.hpp" // find_shared_edges, unit_interval: the shared bond topology
 #include "libdem/core/error.hpp"
+#include "libdem/core/hash.hpp"
 #include "libdem/geometry/polygon.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -41,17 +43,25 @@ inline double wrap_angle(double a) {
   return (a > pi || a <= -pi) ? std::remainder(a, 2.0 * pi) : a;
 }
 
-constexpr std::string_view kStateMagic = "dem-beam-bonds-state 1\n";
+// The state records (docs/solver.md, "Bond model records").
+constexpr const char* kSetup = "beam_setup";           // i64[2]: beams, set-up fingerprint
+constexpr const char* kBroken = "beam_broken";         // i32[B]: 0 intact, 1 broken
+constexpr const char* kBreakMode = "beam_break_mode";  // i32[B]: 0 intact, 1 strain term, 2 rotation term
+constexpr const char* kEnergy = "beam_energy";         // f64[B], J/m stored at the last update
+constexpr const char* kDissipated = "beam_dissipated"; // f64[B], J/m released at breaking
 
-template <class T> void put_array(std::string& out, const std::vector<T>& v) {
-  const std::size_t at = out.size();
-  out.resize(at + v.size() * sizeof(T));
-  if (!v.empty()) std::memcpy(out.data() + at, v.data(), v.size() * sizeof(T));
+[[noreturn]] void refuse(const std::string& file, const char* record, const std::string& what) {
+  throw FileFormatError(file, std::string("snapshot record '") + record + "': " + what);
 }
 
-template <class T> void get_array(std::string_view in, std::size_t& at, std::vector<T>& v) {
+// The blob of the version before the records: "dem-beam-bonds-state 1\n",
+// u64 count, u8 broken[B], u8 mode[B], f64 energy[B], f64 dissipated[B].
+constexpr std::string_view kLegacyMagic = "dem-beam-bonds-state 1\n";
+
+template <class T> void get_legacy_array(std::string_view in, std::size_t& at, std::vector<T>& v,
+                                         const std::string& file) {
   const std::size_t bytes = v.size() * sizeof(T);
-  if (in.size() - at < bytes) throw Error(ExitCode::bad_input_file, "beam bond state: record is truncated");
+  if (in.size() - at < bytes) throw FileFormatError(file, "beam bond state: record is truncated");
   if (bytes > 0) std::memcpy(v.data(), in.data() + at, bytes);
   at += bytes;
 }
@@ -249,44 +259,82 @@ void BeamBondModel::export_bonds(BondExport& out) const {
 
 // ---------------------------------------------------------------- checkpoint
 
-void BeamBondModel::save_state(std::string& out) const {
-  out.clear();
-  out.append(kStateMagic);
-  const auto count = static_cast<std::uint64_t>(size());
-  out.append(reinterpret_cast<const char*>(&count), sizeof count);
-  put_array(out, broken_);
-  put_array(out, break_mode_);
-  put_array(out, energy_);
-  put_array(out, dissipated_);
+std::uint64_t BeamBondModel::setup_fingerprint() const {
+  std::uint64_t h = fnv1a64_bytes(master_.data(), master_.size() * sizeof(std::int32_t));
+  h = fnv1a64_bytes(slave_.data(), slave_.size() * sizeof(std::int32_t), h);
+  for (const std::vector<double>* v : {&e0x_, &e0y_, &l0_, &k_axial_, &k_bend_, &phi_, &eps_th_, &theta_th_, &edge_})
+    h = fnv1a64_bytes(v->data(), v->size() * sizeof(double), h);
+  const std::uint64_t rule[2] = {particle_count_, break_in_compression_ ? 1u : 0u};
+  return fnv1a64_bytes(rule, sizeof rule, h);
 }
 
-void BeamBondModel::load_state(std::string_view in) {
-  if (in.substr(0, kStateMagic.size()) != kStateMagic)
-    throw Error(ExitCode::bad_input_file, "beam bond state: not a dem-beam-bonds-state 1 record");
-  std::size_t at = kStateMagic.size();
+void BeamBondModel::save_state(Snapshot& s) const {
+  s.put(kSetup, std::vector<std::int64_t>{static_cast<std::int64_t>(size()),
+                                          std::bit_cast<std::int64_t>(setup_fingerprint())});
+  s.put(kBroken, std::vector<std::int32_t>(broken_.begin(), broken_.end()));
+  s.put(kBreakMode, std::vector<std::int32_t>(break_mode_.begin(), break_mode_.end()));
+  s.put(kEnergy, energy_);
+  s.put(kDissipated, dissipated_);
+}
+
+void BeamBondModel::load_state(const Snapshot& s) {
+  const std::string& file = s.file();
+  const std::size_t nb = size();
+  const std::vector<std::int64_t>& setup = s.i64(kSetup, 2);
+  if (setup[0] != static_cast<std::int64_t>(nb))
+    refuse(file, kSetup, "holds " + std::to_string(setup[0]) + " beams, the mesh has " + std::to_string(nb));
+  if (std::bit_cast<std::uint64_t>(setup[1]) != setup_fingerprint())
+    refuse(file, kSetup, "checkpoint belongs to another set-up (mesh, seed or beam parameters differ)");
+  const std::vector<std::int32_t>& broken = s.i32(kBroken, nb);
+  const std::vector<std::int32_t>& mode = s.i32(kBreakMode, nb);
+  const std::vector<double>& energy = s.f64(kEnergy, nb);
+  const std::vector<double>& dissipated = s.f64(kDissipated, nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::string beam = "beam " + std::to_string(b);
+    if (broken[b] != 0 && broken[b] != 1)
+      refuse(file, kBroken, beam + " has " + std::to_string(broken[b]) + " (0 intact, 1 broken)");
+    if (mode[b] < 0 || mode[b] > 2 || (broken[b] == 0) != (mode[b] == 0))
+      refuse(file, kBreakMode,
+             beam + " has " + std::to_string(mode[b]) + (broken[b] == 0 ? " but is intact (0)" : " but is broken (1 or 2)"));
+    if (!std::isfinite(energy[b]) || (broken[b] != 0 && energy[b] != 0.0))
+      refuse(file, kEnergy, beam + ": " + std::to_string(energy[b]) + " J/m is not finite, or stored by a broken beam");
+    if (!std::isfinite(dissipated[b])) refuse(file, kDissipated, beam + " is not finite");
+  }
+  std::copy(broken.begin(), broken.end(), broken_.begin());
+  std::copy(mode.begin(), mode.end(), break_mode_.begin());
+  energy_ = energy;
+  dissipated_ = dissipated;
+  std::fill(p_.begin(), p_.end(), 0.0);
+}
+
+void BeamBondModel::load_legacy_blob(std::string_view in, const std::string& file) {
+  if (in.substr(0, kLegacyMagic.size()) != kLegacyMagic)
+    throw FileFormatError(file, "beam bond state: not a dem-beam-bonds-state 1 record");
+  std::size_t at = kLegacyMagic.size();
   std::uint64_t count = 0;
-  if (in.size() - at < sizeof count) throw Error(ExitCode::bad_input_file, "beam bond state: record is truncated");
+  if (in.size() - at < sizeof count) throw FileFormatError(file, "beam bond state: record is truncated");
   std::memcpy(&count, in.data() + at, sizeof count);
   at += sizeof count;
   if (count != size())
-    throw Error(ExitCode::bad_input_file, "beam bond state: holds " + std::to_string(count) + " beams, the mesh has " +
-                                              std::to_string(size()));
+    throw FileFormatError(file, "beam bond state: holds " + std::to_string(count) + " beams, the mesh has " +
+                                    std::to_string(size()));
   std::vector<std::uint8_t> broken(size()), mode(size());
   std::vector<double> energy(size()), dissipated(size());
-  get_array(in, at, broken);
-  get_array(in, at, mode);
-  get_array(in, at, energy);
-  get_array(in, at, dissipated);
-  if (at != in.size()) throw Error(ExitCode::bad_input_file, "beam bond state: trailing bytes after the record");
-  for (std::size_t b = 0; b < size(); ++b)
-    if (broken[b] > 1 || mode[b] > 2 || (broken[b] == 0) != (mode[b] == 0))
-      throw Error(ExitCode::bad_input_file, "beam bond state: invalid broken flag or break mode of beam " +
-                                                std::to_string(b));
-  broken_ = std::move(broken);
-  break_mode_ = std::move(mode);
-  energy_ = std::move(energy);
-  dissipated_ = std::move(dissipated);
-  std::fill(p_.begin(), p_.end(), 0.0);
+  get_legacy_array(in, at, broken, file);
+  get_legacy_array(in, at, mode, file);
+  get_legacy_array(in, at, energy, file);
+  get_legacy_array(in, at, dissipated, file);
+  if (at != in.size()) throw FileFormatError(file, "beam bond state: trailing bytes after the record");
+  // The blob had no fingerprint: it is taken to be of this set-up (the run's
+  // config hash, checked by the restart, pins mesh, seed and parameters).
+  Snapshot s;
+  s.put(kSetup, std::vector<std::int64_t>{static_cast<std::int64_t>(size()),
+                                          std::bit_cast<std::int64_t>(setup_fingerprint())});
+  s.put(kBroken, std::vector<std::int32_t>(broken.begin(), broken.end()));
+  s.put(kBreakMode, std::vector<std::int32_t>(mode.begin(), mode.end()));
+  s.put(kEnergy, std::move(energy));
+  s.put(kDissipated, std::move(dissipated));
+  load_state(Snapshot::decode(s.encode(), file + " (bond state blob of the previous version)"));
 }
 
 } // namespace dem

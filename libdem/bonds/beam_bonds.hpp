@@ -76,8 +76,13 @@ public:
   // the breaking measure p of the last update (1 for broken beams); edge: the
   // shared edge in the master's body frame.
   void export_bonds(BondExport& out) const override;
-  void save_state(std::string& out) const override;
-  void load_state(std::string_view in) override;
+  // Records beam_* (docs/solver.md, "Bond model records"); the thresholds
+  // are not stored (they follow from the mesh, the config and the seed), but
+  // a fingerprint of the set-up is, and a state of another set-up is refused.
+  void save_state(Snapshot& s) const override;
+  void load_state(const Snapshot& s) override;
+  // Format "dem-beam-bonds-state 1" of the version before the records.
+  void load_legacy_blob(std::string_view blob, const std::string& file) override;
 
   // Inspection, for tests, output and benchmarks.
   double rest_length(std::size_t b) const { return l0_[b]; }
@@ -106,6 +111,10 @@ private:
   std::vector<double> energy_;     // J/m stored now
   std::vector<double> dissipated_; // J/m released at breaking
   std::vector<double> p_;          // breaking measure of the last update (not history)
+
+  // Hash of the set-up (pairs, rest geometry, stiffnesses, thresholds, the
+  // compression rule), computed when a state is saved or loaded.
+  std::uint64_t setup_fingerprint() const;
 };
 
 } // namespace dem

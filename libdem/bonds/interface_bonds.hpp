@@ -120,8 +120,11 @@ public:
   // Mode: from the shares κ_n, κ_t summed over the points; tension or shear
   // when one share is at least 90 % of κ, mixed otherwise.
   void export_bonds(BondExport& out) const override;
-  void save_state(std::string& out) const override;
-  void load_state(std::string_view in) override;
+  // Records interface_* (docs/solver.md, "Bond model records").
+  void save_state(Snapshot& s) const override;
+  void load_state(const Snapshot& s) override;
+  // Formats 2 and 3 of "dem-interface-bonds-state" (format 1 is refused).
+  void load_legacy_blob(std::string_view blob, const std::string& file) override;
 
   // Inspection, for tests, output and benchmarks.
   std::size_t points_per_bond() const { return n_ip_; }

@@ -41,12 +41,9 @@ void Solver::save_state(Snapshot& s) const {
   // forces are recomputed by every step before they are used.
   if (!damp_delta_.empty()) s.put("damping", std::vector<double>{energy_.damping_dissipated, power_damping_});
   if (clock_.active) s.put("load_clock", std::vector<double>{clock_.t_c, clock_.tau_c, clock_.rate, clock_.slope, clock_.mark});
-  std::string bond_state;
-  if (bonds_) bonds_->save_state(bond_state);
   s.put_text("bond_model", bonds_ ? std::string(bonds_->name()) : std::string("none"));
-  // "bond_model_state", not "bond_state": that name is the per-bond state
-  // array of the output records (save_output_records).
-  s.put_text("bond_model_state", std::move(bond_state));
+  // The model's state as its own named records, "<model>_…" (docs/solver.md).
+  if (bonds_) bonds_->save_state(s);
   for (std::size_t g = 0; g < groups_.size(); ++g) // platen friction state (only scenes that have it)
     if (groups_[g].friction_platen)
       s.put("group_" + std::to_string(g) + "_friction_anchor", groups_[g].friction_platen->anchor);
@@ -154,8 +151,17 @@ void Solver::load_state(const Snapshot& s) {
     clock_.t_c = c[0], clock_.tau_c = c[1], clock_.rate = c[2], clock_.slope = c[3], clock_.mark = c[4];
   }
   initial_energy_stale_ = false;
-  // Snapshots written before the output records existed named the model state "bond_state".
-  if (bonds_) bonds_->load_state(s.text(s.has("bond_model_state") ? "bond_model_state" : "bond_state"));
+  // Snapshots of the version before the named records hold the model state
+  // as one blob, "bond_model_state" (older: "bond_state", written before the
+  // output records, whose "bond_state" is an i32 array, existed).
+  if (bonds_) {
+    if (s.has("bond_model_state"))
+      bonds_->load_legacy_blob(s.text("bond_model_state"), file);
+    else if (s.has("bond_state") && !s.has("bond_master"))
+      bonds_->load_legacy_blob(s.text("bond_state"), file);
+    else
+      bonds_->load_state(s);
+  }
   for (std::size_t g = 0; g < groups_.size(); ++g)
     if (groups_[g].friction_platen)
       groups_[g].friction_platen->anchor =

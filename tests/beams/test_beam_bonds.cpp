@@ -1,6 +1,7 @@
 // Beam-enhanced bonds (libdem/bonds/beam_bonds.hpp) driven with prescribed
 // poses: closed-form Timoshenko stiffness, the Kun–Herrmann breaking rule at
-// its thresholds, balance of forces and moments, checkpoints, determinism.
+// its thresholds, balance of forces and moments, determinism (the state
+// records and checkpoints: test_beam_state.cpp).
 #include "grid_mesh.hpp"
 #include "libdem/bonds/beam_bonds.hpp"
 #include "libdem/core/error.hpp"
@@ -345,35 +346,6 @@ struct LoadedGrid {
 
 } // namespace
 
-TEST_CASE("save_state/load_state round-trips byte-exactly and restores the behaviour", "[beams]") {
-  LoadedGrid g;
-  BeamBondModel a(g.mesh, g.cfg, 99);
-  std::vector<BondForce> out_a(a.size()), out_b(a.size());
-  const std::size_t broke = a.update(g.pose.view(), out_a);
-  REQUIRE(broke > 0);
-  REQUIRE(broke < a.size());
-  std::string saved;
-  a.save_state(saved);
-
-  BeamBondModel b(g.mesh, g.cfg, 99);
-  b.load_state(saved);
-  std::string again;
-  b.save_state(again);
-  CHECK(again == saved);
-  CHECK(b.census().broken == broke);
-  CHECK(b.elastic_energy() == a.elastic_energy());
-  CHECK(b.dissipated_energy() == a.dissipated_energy());
-
-  a.update(g.pose.view(), out_a);
-  b.update(g.pose.view(), out_b);
-  CHECK(std::memcmp(out_a.data(), out_b.data(), out_a.size() * sizeof(BondForce)) == 0);
-
-  CHECK_THROWS_AS(b.load_state(saved.substr(0, saved.size() - 1)), Error);
-  CHECK_THROWS_AS(b.load_state("dem-interface-bonds-state 1\n"), Error);
-  BeamBondModel small(testing::rectangle_pair(0.01, 0.01), g.cfg, 1);
-  CHECK_THROWS_AS(small.load_state(saved), Error);
-}
-
 TEST_CASE("update() gives the same bytes with 1 and 2 OpenMP threads", "[beams]") {
   LoadedGrid g;
   std::vector<std::vector<BondForce>> out;
@@ -384,9 +356,7 @@ TEST_CASE("update() gives the same bytes with 1 and 2 OpenMP threads", "[beams]"
     BeamBondModel model(g.mesh, g.cfg, 99);
     out.emplace_back(model.size());
     broke.push_back(model.update(g.pose.view(), out.back()));
-    std::string s;
-    model.save_state(s);
-    states.push_back(s);
+    states.push_back(dem::test::state_bytes(model));
   }
   omp_set_num_threads(omp_get_num_procs());
   CHECK(broke[0] == broke[1]);

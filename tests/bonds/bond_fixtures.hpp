@@ -6,6 +6,7 @@
 #include "libdem/io/particle_mesh.hpp"
 #include "libdem/scene/demo_meshes.hpp"
 
+#include <string>
 #include <vector>
 
 namespace dem::test {
@@ -36,5 +37,13 @@ struct Poses {
   }
   PoseView view() const { return {x.data(), y.data(), theta.data(), x.size()}; }
 };
+
+// A model's state records (save_state) encoded as a snapshot: equal bytes,
+// equal state.
+inline std::string state_bytes(const BondModel& model) {
+  Snapshot s;
+  model.save_state(s);
+  return s.encode();
+}
 
 } // namespace dem::test

@@ -1,6 +1,7 @@
 // Verification ladder, step 2: one interface between two particles with
 // n_ip points, driven by prescribed poses; plus topology, resultants,
-// conservation, determinism and the checkpoint round trip.
+// conservation and determinism (the state records and the checkpoint round
+// trip: test_bond_state.cpp).
 #include "bond_fixtures.hpp"
 #include "libdem/core/cpu_features.hpp"
 
@@ -279,78 +280,6 @@ void random_walk(InterfaceBondModel& model, Poses& pose, std::uint64_t seed, int
 }
 } // namespace
 
-TEST_CASE("save_state / load_state round trip is byte-exact and continues identically", "[bonds][state]") {
-  const ParticleMesh mesh = square_grid(6, 4, a);
-  BondConfig cfg = paper_bonds(4);
-  cfg.interface.scatter = 0.1;
-  InterfaceBondModel m1(mesh, cfg, 5), m2(mesh, cfg, 5);
-  Poses pose(mesh);
-  std::vector<BondForce> o1(m1.size()), o2(m2.size());
-  random_walk(m1, pose, 1, 150, o1);
-  const BondCensus c = m1.census();
-  CHECK(c.yielding > 0); // the state is non-trivial: points with history
-  std::string s1, s2;
-  m1.save_state(s1);
-  m2.load_state(s1);
-  m2.save_state(s2);
-  CHECK(s1 == s2);
-  CHECK(m2.dissipated_energy() == m1.dissipated_energy());
-  CHECK(m2.elastic_energy() == m1.elastic_energy()); // summed in the update's order
-  Poses p2 = pose;
-  random_walk(m1, pose, 2, 100, o1);
-  random_walk(m2, p2, 2, 100, o2);
-  CHECK(std::memcmp(o1.data(), o2.data(), o1.size() * sizeof(BondForce)) == 0);
-  m1.save_state(s1);
-  m2.save_state(s2);
-  CHECK(s1 == s2);
-  // Corrupt records are refused.
-  CHECK_THROWS_AS(m2.load_state(std::string_view(s1).substr(0, s1.size() - 1)), Error);
-  CHECK_THROWS_AS(m2.load_state("garbage"), Error);
-  InterfaceBondModel other(square_grid(3, 3, a), cfg, 5);
-  CHECK_THROWS_AS(other.load_state(s1), Error);
-  InterfaceBondModel other_seed(mesh, cfg, 6); // same mesh, other strengths
-  CHECK_THROWS_AS(other_seed.load_state(s1), Error);
-}
-
-TEST_CASE("a format-1 checkpoint is refused with a message naming the format", "[bonds][state]") {
-  const ParticleMesh mesh = square_grid(2, 1, a);
-  InterfaceBondModel m(mesh, paper_bonds(8), 1);
-  std::string s;
-  m.save_state(s);
-  REQUIRE(s.rfind("dem-interface-bonds-state 3\n", 0) == 0);
-  std::string v1 = s;
-  v1.replace(0, std::string("dem-interface-bonds-state 3").size(), "dem-interface-bonds-state 1");
-  try {
-    m.load_state(v1);
-    FAIL("format 1 accepted");
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    INFO(what);
-    CHECK(what.find("dem-interface-bonds-state 1") != std::string::npos);
-    CHECK(what.find("formats 2 and 3") != std::string::npos);
-  }
-}
-
-TEST_CASE("a format-2 checkpoint (no resting bonds) is read", "[bonds][state]") {
-  // Format 3 is format 2 plus the count and records of the resting bonds; a
-  // format-2 record is the same bytes without them.
-  const ParticleMesh mesh = square_grid(2, 1, a);
-  InterfaceBondModel m(mesh, paper_bonds(8), 1), fresh(mesh, paper_bonds(8), 1);
-  Poses pose(mesh);
-  std::vector<BondForce> out(1);
-  pose.x[1] += 1e-7; // elastic: no resting bond
-  m.update(pose.view(), out);
-  std::string s;
-  m.save_state(s);
-  REQUIRE(m.resting_count() == 0);
-  std::string v2 = s.substr(0, s.size() - sizeof(std::uint64_t)); // drop the zero count
-  v2.replace(0, std::string("dem-interface-bonds-state 3").size(), "dem-interface-bonds-state 2");
-  fresh.load_state(v2);
-  std::string back;
-  fresh.save_state(back);
-  CHECK(back == s);
-}
-
 TEST_CASE("a yielded interface that unloads rests in closed form with the point path's result", "[bonds][interface]") {
   // Pull a pair open past its tensile strength (softening, κ < 1), unload,
   // reload below the softened strength, then past it. The resting path
@@ -402,40 +331,6 @@ TEST_CASE("a yielded interface that unloads rests in closed form with the point 
   CHECK(fast.dissipated_energy() == Approx(slow.dissipated_energy()).epsilon(1e-9));
   // The point path never rests.
   CHECK(slow.resting_count() == 0);
-}
-
-TEST_CASE("a checkpoint of resting bonds continues identically", "[bonds][state]") {
-  // A random walk that yields bonds, then moves them back: some rest. The
-  // record round-trips byte-exactly and the two models continue with the
-  // same bits.
-  const ParticleMesh mesh = square_grid(6, 4, a);
-  BondConfig cfg = paper_bonds(8);
-  cfg.interface.scatter = 0.1;
-  InterfaceBondModel m1(mesh, cfg, 5), m2(mesh, cfg, 5);
-  Poses pose(mesh), start(mesh);
-  std::vector<BondForce> o1(m1.size()), o2(m2.size());
-  random_walk(m1, pose, 1, 150, o1);
-  // Half way back towards the start: the yielded bonds unload.
-  for (std::size_t p = 0; p < pose.x.size(); ++p) {
-    pose.x[p] = 0.5 * (pose.x[p] + start.x[p]);
-    pose.y[p] = 0.5 * (pose.y[p] + start.y[p]);
-    pose.theta[p] *= 0.5;
-  }
-  m1.update(pose.view(), o1);
-  m1.update(pose.view(), o1);
-  REQUIRE(m1.resting_count() > 0);
-  std::string s1, s2;
-  m1.save_state(s1);
-  m2.load_state(s1);
-  m2.save_state(s2);
-  CHECK(s1 == s2);
-  CHECK(m2.resting_count() == m1.resting_count());
-  CHECK(m2.elastic_energy() == m1.elastic_energy());
-  Poses p2 = pose;
-  random_walk(m1, pose, 2, 100, o1);
-  random_walk(m2, p2, 2, 100, o2);
-  CHECK(std::memcmp(o1.data(), o2.data(), o1.size() * sizeof(BondForce)) == 0);
-  CHECK(m1.elastic_energy() == m2.elastic_energy());
 }
 
 TEST_CASE("the compact yielded path follows advance_point at every point", "[bonds][interface]") {
@@ -500,7 +395,7 @@ TEST_CASE("results do not depend on the thread count", "[bonds][determinism]") {
     Poses pose(mesh);
     out[t].resize(m.size());
     random_walk(m, pose, 3, 100, out[t]);
-    m.save_state(state[t]);
+    state[t] = dem::test::state_bytes(m);
     energy[t][0] = m.elastic_energy();
     energy[t][1] = m.dissipated_energy();
   }
@@ -684,7 +579,7 @@ TEST_CASE("the n_ip = 8 update gives the same bits on the baseline, AVX2 and AVX
   const bool wide = simd_level() == SimdLevel::avx512;
   set_simd_limit(before);
   std::string s[3];
-  for (int k = 0; k < 3; ++k) models[k].save_state(s[k]);
+  for (int k = 0; k < 3; ++k) s[k] = dem::test::state_bytes(models[k]);
   CHECK(s[1] == s[0]);
   CHECK(s[2] == s[0]);
   // The walk reached every branch: yielding, resting and detached bonds.

@@ -251,10 +251,12 @@ TEST_CASE("classes: scatter on top of each class's mean stays reproducible", "[b
   CHECK(differs);
   // Same seed, same run bits; and the checkpoint fingerprint tells the meshes apart.
   CHECK(random_walk(mesh, cfg, 11, 60) == random_walk(mesh, cfg, 11, 60));
-  std::string state;
+  Snapshot state;
   m1.save_state(state);
+  state = Snapshot::decode(state.encode(), "ck.dsnap");
   InterfaceBondModel matrix_only(square_grid(12, 12, a), cfg, 11);
-  CHECK_THROWS_AS(matrix_only.load_state(state), Error);
+  CHECK_THROWS_WITH(matrix_only.load_state(state),
+                    Catch::Contains("'interface_setup'") && Catch::Contains("another set-up"));
 }
 
 TEST_CASE("classes: the paper's §5 set loads, and no class snaps back for 1-10 cm edges", "[bonds][classes][config]") {

@@ -3,8 +3,10 @@
 // refused with FileFormatError before the solver is touched where possible;
 // the signal handler only sets a flag.
 #include "libdem/core/error.hpp"
+#include "libdem/core/output.hpp"
 #include "libdem/scene/checkpoint.hpp"
 #include "robust_support.hpp"
+#include "tests/bonds/legacy_state_fixture.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -125,4 +127,42 @@ TEST_CASE("SIGTERM and SIGINT only set the stop flag", "[robustness][checkpoint]
   CHECK(stop_signal() == SIGINT);
   clear_stop_signal();
   CHECK(stop_signal() == 0);
+}
+
+TEST_CASE("a checkpoint with a damaged bond state is refused naming the record; one of the previous version loads",
+          "[robustness][checkpoint][bonds]") {
+  // The bonded solver of tests/bonds/legacy_state_fixture.hpp (interface
+  // bonds, 1500 steps: yielded, resting and broken bonds).
+  auto s = dem::test::legacy_solver(false);
+  for (int k = 0; k < 1500; ++k) REQUIRE(s->step().ok);
+  const RunProgress progress{"step [1]\n0\n1500\n", robust::state_bytes(*s)};
+  const std::string good = checkpoint_bytes(*s, progress);
+  auto load = [&](const std::string& bytes) -> std::string {
+    auto fresh = dem::test::legacy_solver(false);
+    try {
+      decode_checkpoint(bytes, "run/checkpoint.dsnap", kHash, *fresh);
+    } catch (const FileFormatError& e) {
+      return e.what();
+    }
+    CHECK(robust::state_bytes(*fresh) == robust::state_bytes(*s));
+    return "";
+  };
+  REQUIRE(load(good).empty());
+  Snapshot snap = Snapshot::decode(good, "ck.dsnap");
+  std::vector<std::int32_t> state = snap.i32("interface_state");
+  state[7] = 4;
+  snap.put("interface_state", state);
+  CHECK(load(snap.encode()) ==
+        "run/checkpoint.dsnap: snapshot record 'interface_state': bond 7 has state 4 (0 virgin, 1 yielded, 2 broken, "
+        "3 resting)");
+  snap = Snapshot::decode(good, "ck.dsnap");
+  snap.put("interface_dissipated", std::vector<double>(3, 0.0));
+  CHECK(load(snap.encode()).find("'interface_dissipated' has 3 entries, expected 38") != std::string::npos);
+  // The previous version's snapshot (one bond_model_state blob) with the
+  // checkpoint records around it restores the same state.
+  Snapshot old = Snapshot::decode(read_file(std::string(DEM_SOURCE_DIR) + "/tests/bonds/data/legacy_solver_interface.dsnap"),
+                                  "legacy.dsnap");
+  REQUIRE(old.has("bond_model_state"));
+  put_checkpoint_records(old, kHash, progress);
+  CHECK(load(old.encode()).empty());
 }
