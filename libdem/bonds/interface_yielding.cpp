@@ -63,92 +63,47 @@ DEM_ALWAYS_INLINE static void hand_on(const InterfaceLaw& L, R& r, unsigned lane
   }
 }
 
-// Pass 2 of update_yielding for a law that softens (not brittle): the
-// points c0 … c1 − 1 whose bit is set in `violating` (bit k − c0) take the
-// return mapping, two at a time through return_map_pair (the moduli once per
-// bond and chunk, the three candidate sets without branches: ≈ 99 % of the
-// returns before the peak); a lane it hands on, and an odd last point, go
-// through return_map. A pair with one violating point is returned whole:
-// the elastic lane gives its trial state and exact zeros. The shares of Δκ
-// and the plastic work are added point after point, as yield_point does, in
-// registers (the pair's results are not reloaded from memory), so every
-// point and every sum has return_map's bits.
+// Pass 2 of update_yielding for a softening law, one source for every width
+// (detail/return_points_lanes.inc): two points per SSE2 register, four per
+// AVX2 register (return_points_quad, from the AVX2 copy of the update).
+#define DEM_LANES_SET simd::Sse2
+#define DEM_LANES_FN DEM_ALWAYS_INLINE
+#define DEM_LANES_RETURN return_map_pair
+#define DEM_LANES_NAME return_points_pairs
+#include "libdem/bonds/detail/return_points_lanes.inc"
+#if defined(DEM_LAW_QUAD)
+#define DEM_LANES_SET simd::Avx2
+#define DEM_LANES_FN DEM_ALWAYS_INLINE_AVX2
+#define DEM_LANES_RETURN return_map_quad
+#define DEM_LANES_NAME return_points_quads
+#include "libdem/bonds/detail/return_points_lanes.inc"
+#endif
+
+// Two points per register; an odd last point goes through return_map.
 DEM_ALWAYS_INLINE double InterfaceBondModel::return_points(const InterfaceLaw& L, double* sn, double* st, double* ka,
-                                                        const double* sn_start, const double* st_start,
-                                                        std::size_t c0, std::size_t c1, std::uint32_t violating,
-                                                        KappaShares& shares, bool& softened) {
-  const SofteningReturn P = softening_return(L);
-  const Lanes one{1.0, 1.0};
+                                                           const double* sn_start, const double* st_start,
+                                                           std::size_t c0, std::size_t c1, std::uint32_t violating,
+                                                           KappaShares& shares, bool& softened) {
   KappaShares sh = shares; // a local: the history stores could alias the member
-  double work = 0.0;
-  simd::Sse2::M reached_one = simd::Sse2::all(false); // lanes with κ0 < 1 and κ = 1 after the return
   std::size_t k = c0;
-  for (; k + 1 < c1; k += 2) {
-    if (((violating >> (k - c0)) & 3u) == 0) continue;
-    const Lanes snt = load2(sn + k), stt = load2(st + k), kappa0 = load2(ka + k);
-    const Lanes sn0 = load2(sn_start + (k - c0)), st0 = load2(st_start + (k - c0));
-    PairReturn r = return_map_pair(P, sn0, st0, kappa0, snt, stt);
-    if (r.fallback != 0) hand_on(L, r, 2, sn0, st0, kappa0, snt, stt);
-    store2(sn + k, r.sigma_n);
-    store2(st + k, r.sigma_t);
-    store2(ka + k, r.kappa);
-    sh.n += r.dk_n[0];
-    sh.t += r.dk_t[0];
-    work += r.dissipated[0];
-    sh.n += r.dk_n[1];
-    sh.t += r.dk_t[1];
-    work += r.dissipated[1];
-    reached_one = simd::Sse2::either(reached_one,
-                                     simd::Sse2::both(simd::Sse2::le(one, r.kappa), simd::Sse2::lt(kappa0, one)));
-  }
+  double work = return_points_pairs(L, sn, st, ka, sn_start, st_start, c0, c1, violating, sh.n,
+                                    sh.t, softened, k);
   if (k < c1 && ((violating >> (k - c0)) & 1u) != 0)
     work += yield_point(L, sn + k, st + k, ka + k, sn_start[k - c0], st_start[k - c0], sh, softened);
   shares = sh;
-  softened = softened || simd::Sse2::bits(reached_one) != 0;
   return work;
 }
 
 #if defined(DEM_LAW_QUAD)
-namespace {
-DEM_ALWAYS_INLINE_AVX2 __m256d load4_halves(const double* p) {
-  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 2), 1);
-}
-} // namespace
-
-// return_points with four points per AVX register (return_map_quad), for a
-// chunk of a multiple of four points (n_ip = 8), called from the AVX2 copy of
-// the update: the same returns, the same hand-ons and the same order of the
-// sums, so the same bits as return_points.
+// Four points per register, for a chunk of a multiple of four points (n_ip = 8).
 [[DEM_TARGET_AVX2, gnu::noinline]] double InterfaceBondModel::return_points_quad(
     const InterfaceLaw& L, double* sn, double* st, double* ka, const double* sn_start, const double* st_start,
     std::size_t c0, std::size_t c1, std::uint32_t violating, KappaShares& shares, bool& softened) {
-  const SofteningReturn P = softening_return(L);
-  const __m256d one = _mm256_set1_pd(1.0);
   KappaShares sh = shares;
-  double work = 0.0;
-  __m256d reached_one = _mm256_setzero_pd();
-  for (std::size_t k = c0; k + 3 < c1; k += 4) {
-    if (((violating >> (k - c0)) & 15u) == 0) continue;
-    // The trial pass stored these in 16-byte halves; one 32-byte load of two
-    // such stores cannot be forwarded from them (it waits until they have
-    // retired), two 16-byte loads can.
-    const __m256d snt = load4_halves(sn + k), stt = load4_halves(st + k), kappa0 = _mm256_loadu_pd(ka + k);
-    const __m256d sn0 = load4_halves(sn_start + (k - c0)), st0 = load4_halves(st_start + (k - c0));
-    QuadReturn r = return_map_quad(P, sn0, st0, kappa0, snt, stt);
-    if (r.fallback != 0) hand_on(L, r, 4, sn0, st0, kappa0, snt, stt);
-    _mm256_storeu_pd(sn + k, r.sigma_n);
-    _mm256_storeu_pd(st + k, r.sigma_t);
-    _mm256_storeu_pd(ka + k, r.kappa);
-    for (unsigned j = 0; j < 4; ++j) {
-      sh.n += r.dk_n[j];
-      sh.t += r.dk_t[j];
-      work += r.dissipated[j];
-    }
-    reached_one = _mm256_or_pd(reached_one, _mm256_and_pd(_mm256_cmp_pd(one, r.kappa, _CMP_LE_OQ),
-                                                          _mm256_cmp_pd(kappa0, one, _CMP_LT_OQ)));
-  }
+  std::size_t k = c0;
+  const double work = return_points_quads(L, sn, st, ka, sn_start, st_start, c0, c1, violating,
+                                          sh.n, sh.t, softened, k);
   shares = sh;
-  softened = softened || _mm256_movemask_pd(reached_one) != 0;
   return work;
 }
 #endif

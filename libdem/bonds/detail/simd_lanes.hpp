@@ -65,6 +65,15 @@ struct Sse2 {
   DEM_ALWAYS_INLINE static V abs(V a) { return V{std::abs(a[0]), std::abs(a[1])}; }
 #endif
   DEM_ALWAYS_INLINE static V broadcast(double x) { return V{x, x}; }
+  // Unaligned loads and stores (movupd); load_split reads what was stored in
+  // two-lane pieces (for two lanes, the same load).
+  DEM_ALWAYS_INLINE static V load(const double* p) {
+    V v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+  }
+  DEM_ALWAYS_INLINE static V load_split(const double* p) { return load(p); }
+  DEM_ALWAYS_INLINE static void store(double* p, V v) { __builtin_memcpy(p, &v, sizeof v); }
 };
 
 #if defined(DEM_HAVE_WIDE_LANES)
@@ -85,6 +94,14 @@ struct Avx2 {
   DEM_ALWAYS_INLINE_AVX2 static unsigned bits(M m) { return static_cast<unsigned>(_mm256_movemask_pd(m)); }
   DEM_ALWAYS_INLINE_AVX2 static V abs(V a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
   DEM_ALWAYS_INLINE_AVX2 static V broadcast(double x) { return _mm256_set1_pd(x); }
+  DEM_ALWAYS_INLINE_AVX2 static V load(const double* p) { return _mm256_loadu_pd(p); }
+  // Four doubles that were stored as two 16-byte halves: one 32-byte load of
+  // two such stores cannot be forwarded from them (it waits until they have
+  // retired), two 16-byte loads can.
+  DEM_ALWAYS_INLINE_AVX2 static V load_split(const double* p) {
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(p)), _mm_loadu_pd(p + 2), 1);
+  }
+  DEM_ALWAYS_INLINE_AVX2 static void store(double* p, V v) { _mm256_storeu_pd(p, v); }
 };
 
 // Eight lanes in an AVX-512 register; the masks live in mask registers,
