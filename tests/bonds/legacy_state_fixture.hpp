@@ -1,10 +1,19 @@
 #pragma once
-// The states behind the legacy bond-state fixtures (tests/bonds/data/):
-// the bytes there were written by save_state of the version before the named
-// snapshot records (commit 1f87c9f, formats "dem-interface-bonds-state 3" and
-// "dem-beam-bonds-state 1"), from exactly these procedures, so a test can
-// build the same state with today's code and compare it with the one the old
-// bytes load to.
+// The states behind the legacy bond-state fixtures of tests/bonds/data/,
+// bytes written by the version before the named snapshot records (commit
+// 1f87c9f: formats "dem-interface-bonds-state 3" and "dem-beam-bonds-state 1"
+// inside the text record "bond_model_state"), from exactly these procedures,
+// so that a test can build the same state with today's code and compare it
+// with the one the old bytes load to:
+//   legacy_interface_state_v3.bin  InterfaceBondModel::save_state(std::string&)
+//                                  after LegacyInterfaceCase::drive
+//   legacy_beam_state_v1.bin       BeamBondModel::save_state after LegacyBeamCase::drive
+//   legacy_solver_interface.dsnap, Solver::save_state (Snapshot::encode) after
+//   legacy_solver_beam.dsnap       1500 steps of legacy_solver(false / true)
+// (a small program compiled against that commit's libraries; the same bytes
+// with DEM_SIMD=baseline, avx2 and avx512). They cannot be re-made once that
+// code is gone: they are the previous version's checkpoints, kept for as long
+// as its reader (docs/robustness.md).
 #include "bond_fixtures.hpp"
 #include "libdem/bonds/beam_bonds.hpp"
 #include "libdem/solver/solver.hpp"
