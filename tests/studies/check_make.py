@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks of the studies' Makefile that need no simulation.
+"""Checks of the studies' Makefile (all but resume and slurm need no simulation).
 
     check_make.py list-full STUDIES_DIR OUT BIN
         `make -n VARIANT=full` lists one dem-solve per expected run of the
@@ -7,7 +7,8 @@
     check_make.py dependants STUDIES_DIR OUT BIN
         On an up-to-date quick study tree (`make -q` succeeds): pretending a
         base config changed (`make -W`) reruns exactly the steps that include
-        it; pretending a study description changed reruns nothing (configs are
+        it, also through a base config that includes it in turn; pretending a
+        study description changed reruns nothing (configs are
         rewritten only when their content changes); touching one generated run
         config makes only that run out of date, and `make` reruns only it.
     check_make.py settings STUDIES_DIR OUT BIN
@@ -114,6 +115,13 @@ def dependants(studies, out, bin_dir):
             or steps(r.stdout, "dem-mesh"):
         fail("after changing paper-s5-microstructure.yaml make would rerun %s" % got)
     print("ok: paper-s5-microstructure.yaml -> %d runs, no mesh" % len(got))
+    # A file a base config includes in turn: the §4 material, under every scene of configs/tests/.
+    r = make(studies, out, bin_dir, "-n", "-W", os.path.join(root, "configs/materials/paper-s4-interface.yaml"))
+    got = steps(r.stdout, "dem-solve")
+    if not set("tension_size/" + n for n in EXPECTED_FULL["tension_size"]) <= set(got) or steps(r.stdout, "dem-mesh"):
+        fail("after changing paper-s4-interface.yaml (included by configs/tests/tension_40x*.yaml) make would "
+             "rerun %s" % got)
+    print("ok: paper-s4-interface.yaml, included by the scene configs -> %d runs, no mesh" % len(got))
     # The description itself: nothing, since no generated config changes.
     r = make(studies, out, bin_dir, "-q", "-W", os.path.join(studies, "descriptions/tension_size.yaml"))
     if r.returncode != 0:
