@@ -469,6 +469,11 @@ def interrupt_and_resume(studies, out, bin_dir, run_interrupted, resume_extra, n
     done = os.path.join(rdir, "solve.done")
     args = ["STUDIES=" + RESUME_STUDY, done]
     env = {k: v for k, v in os.environ.items() if k not in ("OMP_WAIT_POLICY", "THREADS", "RUN", "SLURM_CPUS_PER_TASK")}
+    # The reference is run now, by the tools of now (a run of an earlier test is up to date for make).
+    for f in ("solve.done", "solve.inputs"):
+        if os.path.exists(os.path.join(rdir, f)):
+            os.remove(os.path.join(rdir, f))
+    shutil.rmtree(os.path.join(rdir, "run"), ignore_errors=True)
     r = subprocess.run(["make", "-C", studies, "VARIANT=quick", "OUT=" + out, "BIN=" + bin_dir] + args,
                        env=env, capture_output=True, text=True)
     if r.returncode != 0:
