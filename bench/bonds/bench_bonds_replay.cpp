@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<Solver> s = make_scene_solver(cfg, schema, &mesh);
     if (argc > 4) s->load_state(Snapshot::decode(read_file(argv[4]), argv[4]));
     if (!s->bonds()) throw Error(ExitCode::bad_config, "bench_bonds_replay: the scene has no bonds");
-    std::string start;
+    Snapshot start;
     s->bonds()->save_state(start);
     const BondCensus census = s->bonds()->census();
     const std::size_t n = s->particle_count();

@@ -98,8 +98,8 @@ public:
   // load_state checks every record's type, length and values before it
   // changes anything, and throws FileFormatError naming the file and the
   // record; a state of another set-up (mesh, seed, parameters) is refused.
-  virtual void save_state(Snapshot& s) const;
-  virtual void load_state(const Snapshot& s);
+  virtual void save_state(Snapshot& s) const = 0;
+  virtual void load_state(const Snapshot& s) = 0;
 
   // The state as the version before the named records wrote it: one blob in
   // the model's own format, the text record "bond_model_state" (older:
@@ -107,33 +107,12 @@ public:
   // that version can be restarted (docs/robustness.md says for how long).
   // The default refuses: a model without a legacy format has no such blobs.
   virtual void load_legacy_blob(std::string_view blob, const std::string& file);
-
-  // Transitional, for callers not yet on the records (the spring model of
-  // tests/solver/test_support.hpp overrides these two; bench_bonds_replay
-  // keeps a start state in a string): the state as bytes. By default they
-  // are the model's records encoded as a snapshot, and the default records
-  // above are these bytes in the one text record "<name>_state_bytes". A
-  // model overrides one of the two pairs (neither: endless recursion).
-  virtual void save_state(std::string& out) const;
-  virtual void load_state(std::string_view in);
 };
 
-// The defaults (inline: bond_model.cpp holds export_bonds).
-inline void BondModel::save_state(Snapshot& s) const {
-  std::string bytes;
-  save_state(bytes);
-  s.put_text(std::string(name()) + "_state_bytes", std::move(bytes));
-}
-inline void BondModel::load_state(const Snapshot& s) { load_state(s.text(std::string(name()) + "_state_bytes")); }
+// The default (inline: bond_model.cpp holds export_bonds).
 inline void BondModel::load_legacy_blob(std::string_view, const std::string& file) {
   throw FileFormatError(file, "snapshot holds the state of bond model '" + std::string(name()) +
                                   "' as one blob (record 'bond_model_state'), a format this model never had");
 }
-inline void BondModel::save_state(std::string& out) const {
-  Snapshot s;
-  save_state(s);
-  out = s.encode();
-}
-inline void BondModel::load_state(std::string_view in) { load_state(Snapshot::decode(in, "bond model state")); }
 
 } // namespace dem

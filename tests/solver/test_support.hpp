@@ -66,13 +66,14 @@ public:
     for (std::size_t b = 0; b < pairs_.size(); ++b)
       if (intact_[b]) kt[static_cast<std::size_t>(pairs_[b].first)] += k_, kt[static_cast<std::size_t>(pairs_[b].second)] += k_;
   }
-  void save_state(std::string& out) const override {
-    out.assign(reinterpret_cast<const char*>(intact_.data()), intact_.size());
-    out.append(reinterpret_cast<const char*>(stretch_.data()), stretch_.size() * sizeof(double));
+  void save_state(Snapshot& s) const override {
+    s.put("test-linear-spring_intact", std::vector<std::int32_t>(intact_.begin(), intact_.end()));
+    s.put("test-linear-spring_stretch", stretch_);
   }
-  void load_state(std::string_view in) override {
-    std::memcpy(intact_.data(), in.data(), intact_.size());
-    std::memcpy(stretch_.data(), in.data() + intact_.size(), stretch_.size() * sizeof(double));
+  void load_state(const Snapshot& s) override {
+    const auto& intact = s.i32("test-linear-spring_intact", intact_.size());
+    for (std::size_t b = 0; b < intact_.size(); ++b) intact_[b] = intact[b] != 0 ? 1 : 0;
+    stretch_ = s.f64("test-linear-spring_stretch", stretch_.size());
   }
 
 private:
