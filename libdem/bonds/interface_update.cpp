@@ -13,18 +13,6 @@ namespace dem {
 
 using namespace interface_kernels;
 
-BondForce InterfaceBondModel::resultant(const EdgeKinematics& e, double f_t, double f_p, double couple_n,
-                                       double couple_t) const {
-  const EdgeState<double> s{e.t.x, e.t.y, e.p.x, e.p.y, e.un, e.ut, e.dn, e.dt,
-                            e.arm_master.x, e.arm_master.y, e.arm_slave.x, e.arm_slave.y, e.c, e.s};
-  const Resultant<double> r = resultant_of(s, f_t, f_p, conjugate_couple(s, couple_n, couple_t));
-  BondForce out;
-  out.force_on_slave = {r.fx, r.fy};
-  out.moment_on_master = r.mm;
-  out.moment_on_slave = r.ms;
-  return out;
-}
-
 DEM_ALWAYS_INLINE bool InterfaceBondModel::closed_form_step(std::size_t b, BondForce& out, double& elastic) {
   const BondHot& g = hot_[b];
   const EdgeInput<double> in =
