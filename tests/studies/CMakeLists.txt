@@ -70,3 +70,16 @@ add_test(NAME studies:make:dependants
                  ${studies_out} ${studies_bin})
 set_tests_properties(studies:make:dependants PROPERTIES FIXTURES_REQUIRED studies_quick LABELS "studies"
                      RUN_SERIAL TRUE)
+# 4. On a scheduler (issue 26 item 7): fake tools and srun; the real tools resume to the same bytes; Slurm if sinfo finds a node.
+add_test(NAME studies:make:scheduler
+         COMMAND ${DEM_STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_make.py scheduler ${studies_dir}
+                 ${CMAKE_BINARY_DIR}/studies-scheduler)
+set_tests_properties(studies:make:scheduler PROPERTIES LABELS "studies" TIMEOUT 120)
+add_test(NAME studies:make:resume
+         COMMAND ${DEM_STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_make.py resume ${studies_dir}
+                 ${CMAKE_BINARY_DIR}/studies-resume ${studies_bin})
+set_tests_properties(studies:make:resume PROPERTIES LABELS "studies" TIMEOUT 300)
+add_test(NAME studies:make:slurm
+         COMMAND ${DEM_STUDY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_make.py slurm ${studies_dir}
+                 ${CMAKE_BINARY_DIR}/studies-slurm ${studies_bin})
+set_tests_properties(studies:make:slurm PROPERTIES LABELS "studies" TIMEOUT 600 SKIP_RETURN_CODE 77)
