@@ -1,4 +1,5 @@
 #include "libdem/core/config.hpp"
+#include "libdem/core/hash.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -67,11 +68,7 @@ double to_real(const YAML::Node& n, const Location& at, const std::string& key) 
 } // namespace
 
 std::string hash_hex(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
+  const std::uint64_t h = fnv1a64(text);
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
