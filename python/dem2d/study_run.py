@@ -24,7 +24,7 @@ from .config import resolved_yaml
 from .crack_width import column_gauges, elongation_less_elastic
 from .history import read_history
 from .measures import first_index_below, initial_slope, is_compression, peak_index, strain_drop_to
-from .summary import solve_profile
+from .summary import read_status, solve_profile, status_steps
 
 
 def specimen_size(specimen_dir):
@@ -80,7 +80,13 @@ class Run:
         self.dw_ipeak = peak_index(self.dw_stress)
         self.peak = self.stress[self.ipeak]
         self.peak_strain = self.strain[self.ipeak]
+        # The rate from the profile line of solve.log (the steps of the last process: all of them
+        # for a run made in one go, the resumed part of one continued with --restart); the step
+        # count from status.txt, which counts the whole run either way.
         self.steps_per_second, self.seconds, self.steps = solve_profile(os.path.join(self.dir, "solve.log"))
+        status = read_status(os.path.join(self.dir, "run"))
+        if status and " at step " in status:
+            self.steps = status_steps(status)
 
     def post_peak_strain_to(self, fraction):
         """Strain from the peak to where the stress first falls below fraction·peak (None if never)."""

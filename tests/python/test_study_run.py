@@ -67,3 +67,16 @@ def test_compression_positive_and_no_column_rule(tmp_path):
     r = make_run(tmp_path, extra, compression=True)
     assert r.compression and r.peak == 3e6
     assert r.dw_source == "dw_rows column"
+
+
+def test_a_resumed_run_counts_all_its_steps(tmp_path):
+    # Continued with --restart after step 200: the last process's profile line covers only the
+    # 100 steps it took (its rate stays the rate); status.txt counts the whole run.
+    make_run(tmp_path, {})
+    run_dir = tmp_path / "runs" / "r1"
+    (run_dir / "solve.log").write_text("profile: 100 steps, 0.25 s (400 steps/s)\n")
+    (run_dir / "run" / "status.txt").write_text(
+        "completed: reached time.end at step 300, t = 0.0003 s; energy balance error 1.0e-09 J/m\n")
+    r = Run({"name": "r1", "label": "①", "dir": str(run_dir), "specimen": str(tmp_path / "specimen")})
+    assert r.steps == 300
+    assert r.steps_per_second == 400.0 and r.seconds == 0.25
