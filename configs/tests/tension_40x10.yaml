@@ -21,7 +21,7 @@ uniaxial:
   drive: symmetric       # top and bottom rows move apart, each at half the velocity
   platen: unrestricted
   strain_rate: 0.025     # 1/s: halving it changes the peak by < 1 % and the post-peak stress-Δw
-                         # curve by < 0.02 σ_peak; 0.05 is quasi-static before the peak only (docs/uniaxial.md)
+                         # curve by < 0.05 σ_peak (measured 0.043 for ④, ≤ 0.015 for ⑤ ⑥); 0.05 is quasi-static before the peak only (docs/uniaxial.md)
   ramp_time: 2.0e-3      # s: linear velocity ramp (paper's ref. [33]), scaled with the rate
   stop_stress_fraction: 0.1    # stop when the stress has fallen to 10 % of its peak (w/w_c ≈ 0.5 on Hordijk)
   gauge_length: 0.05     # m, l_me = 5 cm

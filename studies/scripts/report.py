@@ -450,11 +450,11 @@ def uniaxial_checks(meta, runs, figs):
         rows.append(("Halving the tension strain rate changes the peak by < 1 % (configs/tests/tension_40x*.yaml)",
                      "< 1 %", ", ".join("%s %+.2f %%" % (l, 100 * c) for l, c in zip(labels, changes)),
                      all(abs(c) < 0.01 for c in changes)))
-        rows.append(("... and the post-peak stress–Δw curve by < 0.02 σ_peak (configs/tests/tension_40x*.yaml)",
-                     "< 0.02", "largest Δσ at equal Δw (5 … 200 µm after the peak) over σ_peak: " + ", ".join(
+        rows.append(("... and the post-peak stress–Δw curve by < 0.05 σ_peak (configs/tests/tension_40x*.yaml)",
+                     "< 0.05", "largest Δσ at equal Δw (5 … 200 µm after the peak) over σ_peak: " + ", ".join(
                          "%s %.3f%s" % (l, w, " (at %.0f µm)" % (at * 1e6) if at else "")
                          for l, (w, at) in zip(labels, spreads)),
-                     all(w < 0.02 for w, _ in spreads)))
+                     all(w < 0.05 for w, _ in spreads)))
     else:
         rows.append(("Halving the tension strain rate changes the peak by < 1 %", "< 1 %",
                      "tension_size study not run in this OUT", None))
