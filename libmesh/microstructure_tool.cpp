@@ -11,6 +11,11 @@
 
 namespace dem::micro {
 
+namespace {
+constexpr EnumName<PlacementMethod> kPlacementMethodNames[] = {
+    {"overlay", PlacementMethod::overlay}, {"grading", PlacementMethod::grading}, {"image", PlacementMethod::image}};
+} // namespace
+
 void declare_microstructure_config(config::Schema& s, MicrostructureConfig& c) {
   using config::Range;
   s.required_path("input.mesh", &c.input_mesh, "particle mesh written by dem-mesh (.vtp)");
@@ -19,8 +24,7 @@ void declare_microstructure_config(config::Schema& s, MicrostructureConfig& c) {
   s.integer("seed", &c.seed, "random seed of the arrangement (macro seeds, angles, scatter, shapes, positions)",
             Range::at_least(0));
   s.choice(
-      "method", &c.method,
-      {{"overlay", PlacementMethod::overlay}, {"grading", PlacementMethod::grading}, {"image", PlacementMethod::image}},
+      "method", &c.method, kPlacementMethodNames,
       "how aggregates are placed: overlay (paper §5.1: scaled and rotated macro particles), grading "
       "(take-and-place from a grading curve), image (segmented PGM or PNG image)");
   s.choice(
@@ -68,14 +72,7 @@ void declare_microstructure_config(config::Schema& s, MicrostructureConfig& c) {
 
 namespace {
 
-const char* method_name(PlacementMethod m) {
-  switch (m) {
-  case PlacementMethod::overlay: return "overlay";
-  case PlacementMethod::grading: return "grading";
-  case PlacementMethod::image: return "image";
-  }
-  return "?";
-}
+std::string_view method_name(PlacementMethod m) { return name_of(kPlacementMethodNames, m); }
 
 std::string num(double v) {
   std::ostringstream o;

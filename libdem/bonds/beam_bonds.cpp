@@ -50,10 +50,6 @@ constexpr const char* kBreakMode = "beam_break_mode";  // i32[B]: 0 intact, 1 st
 constexpr const char* kEnergy = "beam_energy";         // f64[B], J/m stored at the last update
 constexpr const char* kDissipated = "beam_dissipated"; // f64[B], J/m released at breaking
 
-[[noreturn]] void refuse(const std::string& file, const char* record, const std::string& what) {
-  throw FileFormatError(file, std::string("snapshot record '") + record + "': " + what);
-}
-
 // The blob of the version before the records: "dem-beam-bonds-state 1\n",
 // u64 count, u8 broken[B], u8 mode[B], f64 energy[B], f64 dissipated[B].
 constexpr std::string_view kLegacyMagic = "dem-beam-bonds-state 1\n";
@@ -278,13 +274,12 @@ void BeamBondModel::save_state(Snapshot& s) const {
 }
 
 void BeamBondModel::load_state(const Snapshot& s) {
-  const std::string& file = s.file();
   const std::size_t nb = size();
   const std::vector<std::int64_t>& setup = s.i64(kSetup, 2);
   if (setup[0] != static_cast<std::int64_t>(nb))
-    refuse(file, kSetup, "holds " + std::to_string(setup[0]) + " beams, the mesh has " + std::to_string(nb));
+    s.refuse(kSetup, "holds " + std::to_string(setup[0]) + " beams, the mesh has " + std::to_string(nb));
   if (std::bit_cast<std::uint64_t>(setup[1]) != setup_fingerprint())
-    refuse(file, kSetup, "checkpoint belongs to another set-up (mesh, seed or beam parameters differ)");
+    s.refuse(kSetup, "checkpoint belongs to another set-up (mesh, seed or beam parameters differ)");
   const std::vector<std::int32_t>& broken = s.i32(kBroken, nb);
   const std::vector<std::int32_t>& mode = s.i32(kBreakMode, nb);
   const std::vector<double>& energy = s.f64(kEnergy, nb);
@@ -292,13 +287,13 @@ void BeamBondModel::load_state(const Snapshot& s) {
   for (std::size_t b = 0; b < nb; ++b) {
     const std::string beam = "beam " + std::to_string(b);
     if (broken[b] != 0 && broken[b] != 1)
-      refuse(file, kBroken, beam + " has " + std::to_string(broken[b]) + " (0 intact, 1 broken)");
+      s.refuse(kBroken, beam + " has " + std::to_string(broken[b]) + " (0 intact, 1 broken)");
     if (mode[b] < 0 || mode[b] > 2 || (broken[b] == 0) != (mode[b] == 0))
-      refuse(file, kBreakMode,
+      s.refuse(kBreakMode,
              beam + " has " + std::to_string(mode[b]) + (broken[b] == 0 ? " but is intact (0)" : " but is broken (1 or 2)"));
     if (!std::isfinite(energy[b]) || (broken[b] != 0 && energy[b] != 0.0))
-      refuse(file, kEnergy, beam + ": " + std::to_string(energy[b]) + " J/m is not finite, or stored by a broken beam");
-    if (!std::isfinite(dissipated[b])) refuse(file, kDissipated, beam + " is not finite");
+      s.refuse(kEnergy, beam + ": " + std::to_string(energy[b]) + " J/m is not finite, or stored by a broken beam");
+    if (!std::isfinite(dissipated[b])) s.refuse(kDissipated, beam + " is not finite");
   }
   std::copy(broken.begin(), broken.end(), broken_.begin());
   std::copy(mode.begin(), mode.end(), break_mode_.begin());
@@ -334,7 +329,8 @@ void BeamBondModel::load_legacy_blob(std::string_view in, const std::string& fil
   s.put(kBreakMode, std::vector<std::int32_t>(mode.begin(), mode.end()));
   s.put(kEnergy, std::move(energy));
   s.put(kDissipated, std::move(dissipated));
-  load_state(Snapshot::decode(s.encode(), file + " (bond state blob of the previous version)"));
+  s.set_file(file + " (bond state blob of the previous version)");
+  load_state(s);
 }
 
 } // namespace dem

@@ -28,15 +28,11 @@ constexpr const char* kRestingValues = "interface_resting";          // f64[12 R
 // The fields of one resting bond in interface_resting, in this order.
 constexpr std::size_t kRestingFields = 12;
 
-[[noreturn]] void refuse(const std::string& file, const char* record, const std::string& what) {
-  throw FileFormatError(file, std::string("snapshot record '") + record + "': " + what);
-}
-
 // The f64 record `name` of length n, every value finite.
 const std::vector<double>& finite_f64(const Snapshot& s, const char* name, std::size_t n) {
   const std::vector<double>& v = s.f64(name, n);
   for (std::size_t i = 0; i < v.size(); ++i)
-    if (!std::isfinite(v[i])) refuse(s.file(), name, "entry " + std::to_string(i) + " is not finite");
+    if (!std::isfinite(v[i])) s.refuse(name, "entry " + std::to_string(i) + " is not finite");
   return v;
 }
 
@@ -123,20 +119,19 @@ void InterfaceBondModel::save_state(Snapshot& s) const {
 }
 
 void InterfaceBondModel::load_state(const Snapshot& s) {
-  const std::string& file = s.file();
   const std::size_t nb = size();
   // Everything is checked before the model is touched.
   const std::vector<std::int64_t>& setup = s.i64(kSetup, 3);
   if (setup[0] != static_cast<std::int64_t>(nb) || setup[1] != static_cast<std::int64_t>(n_ip_))
-    refuse(file, kSetup,
+    s.refuse(kSetup,
            "checkpoint has " + std::to_string(setup[0]) + " bonds with " + std::to_string(setup[1]) +
                " points, the model " + std::to_string(nb) + " with " + std::to_string(n_ip_));
   if (std::bit_cast<std::uint64_t>(setup[2]) != setup_fingerprint())
-    refuse(file, kSetup, "checkpoint belongs to another set-up (mesh, seed or bond parameters differ)");
+    s.refuse(kSetup, "checkpoint belongs to another set-up (mesh, seed or bond parameters differ)");
   const std::vector<std::int32_t>& state = s.i32(kState, nb);
   for (std::size_t b = 0; b < nb; ++b)
     if (state[b] < kVirgin || state[b] > kResting)
-      refuse(file, kState,
+      s.refuse(kState,
              "bond " + std::to_string(b) + " has state " + std::to_string(state[b]) +
                  " (0 virgin, 1 yielded, 2 broken, 3 resting)");
   const std::vector<double>* last[4];
@@ -147,7 +142,7 @@ void InterfaceBondModel::load_state(const Snapshot& s) {
     for (std::size_t k = 0; k < n_ip_; ++k) {
       const double ka = hist[3 * n_ip_ * b + 2 * n_ip_ + k];
       if (!(ka >= 0.0 && ka <= 1.0))
-        refuse(file, kHistory,
+        s.refuse(kHistory,
                "kappa of bond " + std::to_string(b) + ", point " + std::to_string(k) + " is " +
                    std::to_string(ka) + ", outside [0, 1]");
     }
@@ -159,7 +154,7 @@ void InterfaceBondModel::load_state(const Snapshot& s) {
   for (std::size_t b = 0; b < nb; ++b) {
     if (state[b] != kResting) continue;
     if (next >= ids.size() || ids[next] != static_cast<std::int64_t>(b))
-      refuse(file, kRestingBonds,
+      s.refuse(kRestingBonds,
              "does not list the resting bonds (state 3) in ascending order: bond " + std::to_string(b) +
                  (next < ids.size() ? " expected at entry " + std::to_string(next) + ", found " +
                                           std::to_string(ids[next])
@@ -167,7 +162,7 @@ void InterfaceBondModel::load_state(const Snapshot& s) {
     ++next;
   }
   if (next != ids.size())
-    refuse(file, kRestingBonds,
+    s.refuse(kRestingBonds,
            "lists " + std::to_string(ids.size()) + " bonds, " + std::to_string(next) + " are resting (state 3)");
   const std::vector<double>& rest = finite_f64(s, kRestingValues, kRestingFields * ids.size());
 
@@ -252,7 +247,8 @@ void InterfaceBondModel::load_legacy_blob(std::string_view in, const std::string
   s.put(kRestingBonds, std::move(ids));
   if (r.pos != in.size()) refuse_legacy(file, "trailing bytes");
   // (A value load_state refuses is reported at the record it went to.)
-  load_state(Snapshot::decode(s.encode(), file + " (bond state blob of the previous version)"));
+  s.set_file(file + " (bond state blob of the previous version)");
+  load_state(s);
 }
 
 } // namespace dem

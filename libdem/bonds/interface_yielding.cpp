@@ -197,45 +197,38 @@ DEM_ALWAYS_INLINE double InterfaceBondModel::yielding_step(std::size_t b, BondFo
       s_xst = q_xst;
       s_sn2 = q_sn2;
       s_st2 = q_st2;
-      if (k < c1) {
-        r_sn = sn[k];
-        r_st = st[k];
-        r_xsn = xi_half[k] * sn[k];
-        r_xst = xi_half[k] * st[k];
-        r_sn2 = sn[k] * sn[k];
-        r_st2 = st[k] * st[k];
-      }
-      continue;
-    }
-    any_returned = true;
-    // The law once per bond and chunk, not per returning point.
-    const InterfaceLaw L = hot_law(b);
-    if (L.brittle) {
-      while (violating != 0) {
-        const auto j = static_cast<std::size_t>(std::countr_zero(violating));
-        violating &= violating - 1;
-        plastic_work += yield_point(L, sn + c0 + j, st + c0 + j, ka + c0 + j, sn_start[j], st_start[j],
-                                    shares_[b], softened);
-      }
     } else {
+      any_returned = true;
+      // The law once per bond and chunk, not per returning point.
+      const InterfaceLaw L = hot_law(b);
+      if (L.brittle) {
+        while (violating != 0) {
+          const auto j = static_cast<std::size_t>(std::countr_zero(violating));
+          violating &= violating - 1;
+          plastic_work += yield_point(L, sn + c0 + j, st + c0 + j, ka + c0 + j, sn_start[j], st_start[j],
+                                      shares_[b], softened);
+        }
+      } else {
 #if defined(DEM_LAW_QUAD)
-      if constexpr (Wide) {
-        plastic_work +=
-            return_points_quad(L, sn, st, ka, sn_start, st_start, c0, c1, violating, shares_[b], softened);
-      } else
+        if constexpr (Wide) {
+          plastic_work +=
+              return_points_quad(L, sn, st, ka, sn_start, st_start, c0, c1, violating, shares_[b], softened);
+        } else
 #endif
-        plastic_work += return_points(L, sn, st, ka, sn_start, st_start, c0, c1, violating, shares_[b], softened);
+          plastic_work += return_points(L, sn, st, ka, sn_start, st_start, c0, c1, violating, shares_[b], softened);
+      }
+      for (k = c0; k + 1 < c1; k += 2) {
+        const Lanes x = load2(xi_half + k);
+        const Lanes snk = load2(sn + k), stk = load2(st + k);
+        s_sn += snk;
+        s_st += stk;
+        s_xsn += x * snk;
+        s_xst += x * stk;
+        s_sn2 += snk * snk;
+        s_st2 += stk * stk;
+      }
     }
-    for (k = c0; k + 1 < c1; k += 2) {
-      const Lanes x = load2(xi_half + k);
-      const Lanes snk = load2(sn + k), stk = load2(st + k);
-      s_sn += snk;
-      s_st += stk;
-      s_xsn += x * snk;
-      s_xst += x * stk;
-      s_sn2 += snk * snk;
-      s_st2 += stk * stk;
-    }
+    // The odd last point's terms, from its final stress (the trial one if nothing returned).
     if (k < c1) {
       r_sn = sn[k];
       r_st = st[k];

@@ -11,13 +11,16 @@
 //
 // Keys are dotted paths ("domain.width"). A key declared with `list()` holds a
 // YAML sequence of maps, each validated against an item schema.
+#include "libdem/core/enum_names.hpp"
 #include "libdem/core/error.hpp"
 
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -78,6 +81,15 @@ public:
   //   s.choice("uniaxial.load", &c.load, {{"tension", Load::tension}, {"compression", Load::compression}}, "...");
   template <class E>
   void choice(const std::string& key, E* target, std::vector<std::pair<std::string, E>> choices, std::string doc);
+  // The same from an enum's name table (enum_names.hpp), where the names are
+  // also needed outside the config.
+  template <class E>
+  void choice(const std::string& key, E* target, std::type_identity_t<std::span<const EnumName<E>>> names,
+              std::string doc) {
+    std::vector<std::pair<std::string, E>> choices;
+    for (const EnumName<E>& n : names) choices.emplace_back(std::string(n.name), n.value);
+    choice(key, target, std::move(choices), std::move(doc));
+  }
   // A file path; relative paths are resolved against the config file's folder.
   // An optional path may be empty (none).
   void path(const std::string& key, std::string* target, std::string doc);

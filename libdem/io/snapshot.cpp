@@ -54,6 +54,10 @@ void Snapshot::put_text(const std::string& name, std::string text) {
   r.bytes = std::move(text);
 }
 
+void Snapshot::refuse(const std::string& name, const std::string& what) const {
+  throw FileFormatError(file_, "snapshot record '" + name + "': " + what);
+}
+
 const SnapshotRecord& Snapshot::get(const std::string& name, std::uint8_t type, std::size_t n) const {
   auto it = records_.find(name);
   if (it == records_.end()) throw FileFormatError(file_, "snapshot record '" + name + "' is missing");

@@ -51,6 +51,12 @@ public:
   std::string encode() const;
   static Snapshot decode(std::string_view bytes, const std::string& file);
   const std::string& file() const { return file_; }
+  // The file the records are reported from (decode sets it; a snapshot built
+  // in memory, e.g. from an older format, names its source here).
+  void set_file(std::string file) { file_ = std::move(file); }
+  // Throws FileFormatError(file, "snapshot record 'NAME': what"): a record
+  // that is there with the right type and length but holds a wrong value.
+  [[noreturn]] void refuse(const std::string& name, const std::string& what) const;
 
 private:
   const SnapshotRecord& get(const std::string& name, std::uint8_t type, std::size_t n) const;

@@ -69,10 +69,10 @@ RunDirectory RunDirectory::reopen(const std::string& run_dir, const std::string&
   return d;
 }
 
-std::string RunDirectory::snapshot_file(std::size_t step) const {
+std::string RunDirectory::snapshot_name(std::size_t step) {
   char b[64];
   std::snprintf(b, sizeof b, "snapshots/step_%010zu.dsnap", step);
-  return dir_ + b;
+  return b;
 }
 
 void RunDirectory::write(const std::string& name, const std::string& bytes) const {

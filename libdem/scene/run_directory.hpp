@@ -24,8 +24,8 @@ public:
 
   // `name` inside the folder.
   std::string file(const std::string& name) const { return dir_ + name; }
-  // snapshots/step_<10 digits>.dsnap
-  std::string snapshot_file(std::size_t step) const;
+  // The name of step's snapshot: snapshots/step_<10 digits>.dsnap
+  static std::string snapshot_name(std::size_t step);
   // Writes `name` atomically.
   void write(const std::string& name, const std::string& bytes) const;
   // The folder as the user gave it (for messages such as the restart hint).

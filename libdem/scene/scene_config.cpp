@@ -70,8 +70,7 @@ void declare_scene_config(config::Schema& s, SceneConfig& c) {
   s.real_list("gravity", &c.gravity, "m/s^2", "gravitational acceleration gx, gy");
   // Defaults: the work-precision study of issue 9 (docs/accuracy.md, kDefaultScheme).
   s.choice(
-      "integrator.scheme", &c.integrator,
-      {{"gear6", Scheme::gear6}, {"gear5", Scheme::gear5}, {"gear4", Scheme::gear4}, {"verlet", Scheme::verlet}},
+      "integrator.scheme", &c.integrator, kSchemeNames,
       "verlet: velocity Verlet (default, docs/accuracy.md); gear6 (the paper's), gear5, gear4: Gear predictor-corrector");
   s.real("time.dt", &c.dt, "s", "time step (0: dt_fraction x the estimated critical step; paper: 5e-7 s)",
          Range::at_least(0));

@@ -19,7 +19,6 @@
 #include <filesystem>
 #include <iostream>
 #include <omp.h>
-#include <optional>
 #include <unistd.h>
 
 namespace dem {
@@ -204,7 +203,7 @@ void run_scene(const SceneConfig& cfg, const config::Schema& schema, bool force,
       }
     }
     if (cfg.snapshot_every > 0 && step % static_cast<std::size_t>(cfg.snapshot_every) == 0) {
-      write_file_atomically(dir.snapshot_file(step), snapshots.output_bytes(s));
+      dir.write(RunDirectory::snapshot_name(step), snapshots.output_bytes(s));
       dir.write("history.csv", history.text());
     }
     progress.update(s);

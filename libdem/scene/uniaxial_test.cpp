@@ -12,14 +12,9 @@ namespace dem {
 using config::Range;
 
 namespace {
-const char* platen_name(Platen p) {
-  switch (p) {
-  case Platen::unrestricted: return "unrestricted";
-  case Platen::restricted: return "restricted";
-  case Platen::friction: return "friction";
-  }
-  return "?";
-}
+constexpr EnumName<Platen> kPlatenNames[] = {
+    {"unrestricted", Platen::unrestricted}, {"restricted", Platen::restricted}, {"friction", Platen::friction}};
+std::string platen_name(Platen p) { return std::string(name_of(kPlatenNames, p)); }
 } // namespace
 
 void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c) {
@@ -33,8 +28,7 @@ void declare_uniaxial_config(config::Schema& s, UniaxialConfig& c) {
       "symmetric: top and bottom rows move apart/together at half the velocity each; one_sided: the top row moves, "
       "the bottom row is held in y");
   s.choice(
-      "uniaxial.platen", &c.platen,
-      {{"unrestricted", Platen::unrestricted}, {"restricted", Platen::restricted}, {"friction", Platen::friction}},
+      "uniaxial.platen", &c.platen, kPlatenNames,
       "unrestricted: boundary particles free sideways and in rotation (teflon/brush platens); restricted: sideways "
       "motion and rotation fixed (high-friction platens); friction: in between, Coulomb friction "
       "uniaxial.platen_friction of the platen on each boundary particle (rotation free)");

@@ -35,15 +35,7 @@ int derivative_count(Scheme s) {
   return 3;
 }
 
-std::string scheme_name(Scheme s) {
-  switch (s) {
-  case Scheme::gear4: return "gear4";
-  case Scheme::gear5: return "gear5";
-  case Scheme::gear6: return "gear6";
-  case Scheme::verlet: return "verlet";
-  }
-  return "?";
-}
+std::string scheme_name(Scheme s) { return std::string(name_of(kSchemeNames, s)); }
 
 std::array<double, 6> gear_coefficients(int values) {
   switch (values) {

@@ -11,9 +11,14 @@
 #include <cstddef>
 #include <string>
 
+#include "libdem/core/enum_names.hpp"
+
 namespace dem {
 
 enum class Scheme { gear4, gear5, gear6, verlet };
+// The names of the schemes (integrator.scheme, the snapshot's "integrator").
+inline constexpr EnumName<Scheme> kSchemeNames[] = {
+    {"gear6", Scheme::gear6}, {"gear5", Scheme::gear5}, {"gear4", Scheme::gear4}, {"verlet", Scheme::verlet}};
 
 // Number of stored derivatives (including position) of a scheme.
 int derivative_count(Scheme s);

@@ -17,39 +17,14 @@
 
 using namespace dem;
 using dem::test::LegacyBeamCase;
+using dem::test::legacy_refusal;
+using dem::test::records;
+using dem::test::refusal;
 using dem::test::state_bytes;
 
 namespace {
 
-constexpr const char* kFile = "run/checkpoint.dsnap";
-
-Snapshot records(const BondModel& m) {
-  Snapshot s;
-  m.save_state(s);
-  return Snapshot::decode(s.encode(), kFile);
-}
-
-std::string refusal(BondModel& m, const Snapshot& s) {
-  const std::string before = state_bytes(m);
-  try {
-    m.load_state(s);
-  } catch (const FileFormatError& e) {
-    CHECK(state_bytes(m) == before);
-    return e.what();
-  }
-  return "";
-}
-
-std::string legacy_refusal(BondModel& m, std::string_view blob) {
-  const std::string before = state_bytes(m);
-  try {
-    m.load_legacy_blob(blob, kFile);
-  } catch (const FileFormatError& e) {
-    CHECK(state_bytes(m) == before);
-    return e.what();
-  }
-  return "";
-}
+constexpr const char* kFile = dem::test::kStateFile;
 
 // The previous version's blob for this state.
 std::string legacy_blob(const Snapshot& s) {

@@ -4,9 +4,13 @@
 #include "libdem/bonds/interface_bonds.hpp"
 #include "libdem/geometry/polygon.hpp"
 #include "libdem/io/particle_mesh.hpp"
+#include "libdem/core/error.hpp"
 #include "libdem/scene/demo_meshes.hpp"
 
+#include <catch2/catch.hpp>
+
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace dem::test {
@@ -44,6 +48,36 @@ inline std::string state_bytes(const BondModel& model) {
   Snapshot s;
   model.save_state(s);
   return s.encode();
+}
+
+// The file the state tests name in their snapshots.
+inline constexpr const char* kStateFile = "run/checkpoint.dsnap";
+
+// The model's records as a reader sees them (through the container, with a file name).
+inline Snapshot records(const BondModel& m) {
+  Snapshot s;
+  m.save_state(s);
+  return Snapshot::decode(s.encode(), kStateFile);
+}
+
+// Runs `load` on `m`; returns the message of the refusal ("" if accepted) and
+// checks that a refused load left the model as it was.
+template <class Load>
+std::string refusal_of(BondModel& m, Load load) {
+  const std::string before = state_bytes(m);
+  try {
+    load();
+  } catch (const FileFormatError& e) {
+    CHECK(state_bytes(m) == before);
+    return e.what();
+  }
+  return "";
+}
+inline std::string refusal(BondModel& m, const Snapshot& s) {
+  return refusal_of(m, [&] { m.load_state(s); });
+}
+inline std::string legacy_refusal(BondModel& m, std::string_view blob) {
+  return refusal_of(m, [&] { m.load_legacy_blob(blob, kStateFile); });
 }
 
 } // namespace dem::test

@@ -22,21 +22,17 @@
 using namespace dem;
 using dem::test::LegacyInterfaceCase;
 using dem::test::Poses;
+using dem::test::legacy_refusal;
+using dem::test::records;
+using dem::test::refusal;
 using dem::test::state_bytes;
 
 namespace {
 
-constexpr const char* kFile = "run/checkpoint.dsnap";
+constexpr const char* kFile = dem::test::kStateFile;
 
 std::string fixture(const std::string& name) {
   return read_file(std::string(DEM_SOURCE_DIR) + "/tests/bonds/data/" + name);
-}
-
-// The model's records as a reader sees them (through the container, with a file name).
-Snapshot records(const BondModel& m) {
-  Snapshot s;
-  m.save_state(s);
-  return Snapshot::decode(s.encode(), kFile);
 }
 
 // The records of the interface model, in the order written, with their types
@@ -83,29 +79,6 @@ std::string legacy_blob(const Snapshot& s, int format) {
     f64("interface_resting");
   }
   return out;
-}
-
-// Loads `s` into `m`; returns the message of the refusal ("" if accepted) and
-// checks that a refused load left the model as it was.
-std::string refusal(BondModel& m, const Snapshot& s) {
-  const std::string before = state_bytes(m);
-  try {
-    m.load_state(s);
-  } catch (const FileFormatError& e) {
-    CHECK(state_bytes(m) == before);
-    return e.what();
-  }
-  return "";
-}
-std::string legacy_refusal(BondModel& m, std::string_view blob) {
-  const std::string before = state_bytes(m);
-  try {
-    m.load_legacy_blob(blob, kFile);
-  } catch (const FileFormatError& e) {
-    CHECK(state_bytes(m) == before);
-    return e.what();
-  }
-  return "";
 }
 
 // Counts of interface_state values 0 virgin, 1 yielded, 2 broken, 3 resting.
